@@ -1,0 +1,8 @@
+# Benchmark programs: Release builds print JSON and a table (see docs/benchmarks.md).
+file(GLOB SIMOX_BENCH_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT SIMOX_BENCH_DIRS)
+foreach(dir ${SIMOX_BENCH_DIRS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,26 @@
+#include <VirtualRobot/VirtualRobotException.h>
+
+namespace VirtualRobot
+{
+namespace
+{
+std::string withLocation(const std::string& file, int line, const std::string& message)
+{
+    if (file.empty())
+        return message;
+    return file + ":" + std::to_string(line) + ": " + message;
+}
+} // namespace
+
+VirtualRobotException::VirtualRobotException(const std::string& message)
+    : std::runtime_error(message), message_(message)
+{
+}
+
+VirtualRobotException::VirtualRobotException(std::string file, int line, const std::string& message)
+    : std::runtime_error(withLocation(file, line, message)), file_(std::move(file)), line_(line),
+      message_(message)
+{
+}
+
+} // namespace VirtualRobot

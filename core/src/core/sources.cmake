@@ -1,0 +1,3 @@
+target_sources(simox-core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/exception.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/diagnostics.cpp)

@@ -1,0 +1,27 @@
+# Tests: unit/ (one file per concept), compat/ (against ../shared/data), manual/ (the manual's
+# snippets), integration/. Every folder registers its tests with simox_add_test().
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# simox_add_test(NAME SOURCES ... [LIBS ...]): one GoogleTest executable, its tests discovered by CTest.
+function(simox_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE Simox::core GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${name} PRIVATE
+    SIMOX_SHARED_DIR="${SIMOX_SHARED_DIR}"
+    SIMOX_PROJECT_DATA_DIR="${SIMOX_PROJECT_DATA_DIR}"
+    SIMOX_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
+    SIMOX_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  simox_project_target(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SIMOX_PLUGIN_PATH=${SIMOX_BUILD_PLUGIN_DIR}")
+endfunction()
+
+file(GLOB SIMOX_TEST_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT SIMOX_TEST_DIRS)
+foreach(dir ${SIMOX_TEST_DIRS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
