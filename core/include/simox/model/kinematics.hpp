@@ -1,0 +1,42 @@
+#pragma once
+// Forward kinematics as free functions over (model, data): the result lands in data.
+
+#include <simox/core/export.hpp>
+#include <simox/model/robot_data.hpp>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace simox::model
+{
+
+/// The motion of a joint at value q (offset included): rotation about or translation along the axis.
+SIMOX_CORE_EXPORT Pose jointMotion(const Joint& joint, double q);
+
+/// Recomputes every node's global pose from data.q and data.basePose.
+SIMOX_CORE_EXPORT void forwardKinematics(const RobotModel& model, RobotData& data);
+
+/// Recomputes the poses of `node` and its subtree (the parent's pose must be current).
+SIMOX_CORE_EXPORT void updateSubtree(const RobotModel& model, RobotData& data, NodeIndex node);
+
+/// Sets one joint (limits applied unless data.enforceJointLimits is false, propagations
+/// followed) and updates the affected subtrees. Setting a fixed node does nothing.
+SIMOX_CORE_EXPORT void setJointValue(const RobotModel& model, RobotData& data, NodeIndex node, double value);
+
+/// Sets several joints, then updates the smallest set of subtrees that covers them.
+/// `nodes` and `values` have the same length (checked).
+SIMOX_CORE_EXPORT void setJointValues(const RobotModel& model, RobotData& data,
+                                      const std::vector<NodeIndex>& nodes, const Eigen::VectorXd& values);
+
+/// The joint value of a node (0 for fixed nodes).
+inline double jointValue(const RobotModel& model, const RobotData& data, NodeIndex node)
+{
+    const JointIndex j = model.node(node).jointIndex;
+    return j == kNoIndex ? 0.0 : data.q[j];
+}
+
+/// Sets the base pose and recomputes all poses.
+SIMOX_CORE_EXPORT void setBasePose(const RobotModel& model, RobotData& data, const Pose& basePose);
+
+} // namespace simox::model

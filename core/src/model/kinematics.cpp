@@ -1,0 +1,173 @@
+#include <simox/model/kinematics.hpp>
+
+#include <VirtualRobot/VirtualRobotException.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace simox::model
+{
+namespace
+{
+
+// global = parentGlobal * local * motion(q): written out so that axis-aligned revolute joints
+// (the common case) cost one 3x3 product plus a column rotation.
+inline void composeGlobalPose(const Node& node, double q, const Pose& parentGlobal, Pose& out)
+{
+    out.linear().noalias() = parentGlobal.linear() * node.localTransform.linear();
+    out.translation().noalias() = parentGlobal.linear() * node.localTransform.translation();
+    out.translation() += parentGlobal.translation();
+    const Joint& joint = node.joint;
+    switch (joint.type)
+    {
+    case JointType::Fixed:
+        return;
+    case JointType::Revolute:
+    {
+        const double angle = q + joint.offset;
+        const Eigen::Vector3d& a = joint.axis;
+        if (a.x() == 0.0 && a.y() == 0.0)
+        {
+            // Rotation about +-z: mix columns 0 and 1.
+            const double c = std::cos(angle), s = std::sin(angle) * (a.z() < 0 ? -1.0 : 1.0);
+            const Eigen::Vector3d c0 = out.linear().col(0), c1 = out.linear().col(1);
+            out.linear().col(0) = c * c0 + s * c1;
+            out.linear().col(1) = c * c1 - s * c0;
+        }
+        else
+        {
+            out.linear() = out.linear() * Eigen::AngleAxisd(angle, a).toRotationMatrix();
+        }
+        return;
+    }
+    case JointType::Prismatic:
+        out.translation() += out.linear() * (joint.axis * (q + joint.offset));
+        return;
+    }
+}
+
+inline const Pose& parentPose(const RobotModel& model, const RobotData& data, NodeIndex node)
+{
+    const NodeIndex parent = model.node(node).parent;
+    return parent == kNoIndex ? data.basePose : data.globalPoses[static_cast<std::size_t>(parent)];
+}
+
+void updateRange(const RobotModel& model, RobotData& data, NodeIndex first, NodeIndex end)
+{
+    const std::vector<Node>& nodes = model.nodes();
+    for (NodeIndex i = first; i < end; ++i)
+    {
+        const Node& n = nodes[static_cast<std::size_t>(i)];
+        const double q = n.jointIndex == kNoIndex ? 0.0 : data.q[n.jointIndex];
+        composeGlobalPose(n, q, parentPose(model, data, i), data.globalPoses[static_cast<std::size_t>(i)]);
+    }
+}
+
+// Sets a value (limits, propagation) without updating poses; records the touched nodes.
+void assignJointValue(const RobotModel& model, RobotData& data, NodeIndex node, double value,
+                      std::vector<NodeIndex>& touched, int depth)
+{
+    const Node& n = model.node(node);
+    if (n.jointIndex == kNoIndex)
+        return;
+    data.q[n.jointIndex] = data.enforceJointLimits ? applyJointLimits(n.joint, value) : value;
+    touched.push_back(node);
+    // Propagation chains are short; the depth bound only guards against cycles in a model.
+    if (depth > 16)
+        return;
+    for (const JointPropagation& p : n.joint.propagations)
+        if (p.factor != 0.0 && p.target != kNoIndex)
+            assignJointValue(model, data, p.target, data.q[n.jointIndex] * p.factor, touched, depth + 1);
+}
+
+void updateTouched(const RobotModel& model, RobotData& data, std::vector<NodeIndex>& touched)
+{
+    // Preorder storage: after sorting, a node inside an already updated subtree is skipped.
+    std::sort(touched.begin(), touched.end());
+    NodeIndex coveredEnd = kNoIndex;
+    for (NodeIndex node : touched)
+    {
+        if (node < coveredEnd)
+            continue;
+        coveredEnd = model.node(node).subtreeEnd;
+        updateRange(model, data, node, coveredEnd);
+    }
+}
+
+} // namespace
+
+Pose jointMotion(const Joint& joint, double q)
+{
+    Pose m = Pose::Identity();
+    if (joint.type == JointType::Revolute)
+        m.linear() = Eigen::AngleAxisd(q + joint.offset, joint.axis).toRotationMatrix();
+    else if (joint.type == JointType::Prismatic)
+        m.translation() = joint.axis * (q + joint.offset);
+    return m;
+}
+
+void forwardKinematics(const RobotModel& model, RobotData& data)
+{
+    data.globalPoses.resize(model.numberOfNodes(), Pose::Identity());
+    updateRange(model, data, 0, static_cast<NodeIndex>(model.numberOfNodes()));
+}
+
+void updateSubtree(const RobotModel& model, RobotData& data, NodeIndex node)
+{
+    updateRange(model, data, node, model.node(node).subtreeEnd);
+}
+
+void setJointValue(const RobotModel& model, RobotData& data, NodeIndex node, double value)
+{
+    THROW_VR_EXCEPTION_IF(node < 0 || static_cast<std::size_t>(node) >= model.numberOfNodes(),
+                          "setJointValue: node index " + std::to_string(node) + " out of range");
+    const Node& n = model.node(node);
+    if (n.jointIndex == kNoIndex)
+        return;
+    if (n.joint.propagations.empty())
+    {
+        data.q[n.jointIndex] = data.enforceJointLimits ? applyJointLimits(n.joint, value) : value;
+        updateRange(model, data, node, n.subtreeEnd);
+        return;
+    }
+    std::vector<NodeIndex> touched;
+    assignJointValue(model, data, node, value, touched, 0);
+    updateTouched(model, data, touched);
+}
+
+void setJointValues(const RobotModel& model, RobotData& data, const std::vector<NodeIndex>& nodes,
+                    const Eigen::VectorXd& values)
+{
+    THROW_VR_EXCEPTION_IF(static_cast<Eigen::Index>(nodes.size()) != values.size(),
+                          "setJointValues: expected " + std::to_string(nodes.size()) +
+                              " values, got " + std::to_string(values.size()));
+    std::vector<NodeIndex> touched;
+    touched.reserve(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+        THROW_VR_EXCEPTION_IF(nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= model.numberOfNodes(),
+                              "setJointValues: node index " + std::to_string(nodes[i]) + " out of range");
+        assignJointValue(model, data, nodes[i], values[static_cast<Eigen::Index>(i)], touched, 0);
+    }
+    updateTouched(model, data, touched);
+}
+
+void setBasePose(const RobotModel& model, RobotData& data, const Pose& basePose)
+{
+    data.basePose = basePose;
+    forwardKinematics(model, data);
+}
+
+RobotData::RobotData(const RobotModel& model)
+{
+    q = Eigen::VectorXd::Zero(model.nq());
+    for (int j = 0; j < model.nq(); ++j)
+    {
+        const Joint& joint = model.node(model.jointNodes()[static_cast<std::size_t>(j)]).joint;
+        q[j] = applyJointLimits(joint, joint.initialValue);
+    }
+    forwardKinematics(model, *this);
+}
+
+} // namespace simox::model

@@ -1,0 +1,71 @@
+#include <simox/model/joint.hpp>
+#include <simox/model/sensor.hpp>
+#include <simox/model/types.hpp>
+
+#include <cmath>
+
+namespace simox::model
+{
+
+const char* toString(JointType type)
+{
+    switch (type)
+    {
+    case JointType::Fixed:
+        return "fixed";
+    case JointType::Revolute:
+        return "revolute";
+    case JointType::Prismatic:
+        return "prismatic";
+    }
+    return "fixed";
+}
+
+const char* toString(SensorSpec::Type type)
+{
+    switch (type)
+    {
+    case SensorSpec::Type::Position:
+        return "position";
+    case SensorSpec::Type::Camera:
+        return "camera";
+    case SensorSpec::Type::ForceTorque:
+        return "forcetorque";
+    case SensorSpec::Type::Contact:
+        return "contact";
+    }
+    return "position";
+}
+
+double applyJointLimits(const Joint& joint, double value)
+{
+    if (joint.type == JointType::Fixed)
+        return 0.0;
+    const JointLimits& l = joint.limits;
+    if (!std::isfinite(value))
+        return std::isnan(value) ? (l.lo + l.hi) * 0.5 : (value > 0 ? l.hi : l.lo);
+    if (joint.type == JointType::Revolute && l.limitless)
+    {
+        constexpr double kTwoPi = 2.0 * M_PI;
+        if (value > l.hi)
+        {
+            value = std::fmod(value, kTwoPi);
+            while (value > l.hi)
+                value -= kTwoPi;
+        }
+        else if (value < l.lo)
+        {
+            value = std::fmod(value, kTwoPi);
+            while (value < l.lo)
+                value += kTwoPi;
+        }
+        return value;
+    }
+    if (value < l.lo)
+        return l.lo;
+    if (value > l.hi)
+        return l.hi;
+    return value;
+}
+
+} // namespace simox::model
