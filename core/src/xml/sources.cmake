@@ -1,0 +1,2 @@
+target_sources(simox-core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/xml_document.cpp)

@@ -1,0 +1,1 @@
+simox_add_test(test_xml_document SOURCES test_xml_document.cpp)
