@@ -1,0 +1,127 @@
+#pragma once
+
+#include <simox/geometry/tri_mesh.hpp>
+#include <simox/plugin/guarded_call.hpp>
+
+#include <Eigen/Geometry>
+
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace simox::collision
+{
+
+/// A backend's own representation of one rigid triangle mesh (a BVH, a sphere tree, ...).
+/// Only the backend that made it can use it.
+class CollisionModel
+{
+public:
+    virtual ~CollisionModel() = default;
+};
+
+/// One point of contact between two objects, in world coordinates (mm).
+struct Contact
+{
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    /// Unit normal pointing from object A towards object B.
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    double penetrationDepth = 0.0;
+};
+
+struct CollisionRequest
+{
+    /// Stop after this many contacts; 1 answers "do they collide?" as fast as possible.
+    std::size_t maxContacts = 1;
+    /// Whether to fill CollisionResult::contacts at all.
+    bool computeContacts = false;
+};
+
+struct CollisionResult
+{
+    bool collision = false;
+    std::vector<Contact> contacts;
+};
+
+struct DistanceRequest
+{
+    /// A backend may stop refining once it knows the distance exceeds this bound (mm).
+    double upperBound = std::numeric_limits<double>::infinity();
+};
+
+struct DistanceResult
+{
+    /// Minimum distance in mm; 0 when the objects touch or overlap.
+    double distance = std::numeric_limits<double>::infinity();
+    /// The closest points on A and on B, in world coordinates (mm).
+    Eigen::Vector3d pointOnA = Eigen::Vector3d::Zero();
+    Eigen::Vector3d pointOnB = Eigen::Vector3d::Zero();
+};
+
+/// Plugin kind "collision": builds collision models from meshes and answers pairwise queries.
+///
+/// Non-virtual public calls wrap the virtual do* hooks so that an exception from a backend
+/// reaches the caller as a VirtualRobotException naming the backend. Queries are const and
+/// must be safe to call from several threads at once.
+class CollisionBackend : public std::enable_shared_from_this<CollisionBackend>
+{
+public:
+    static constexpr const char* kPluginKind = "collision";
+
+    virtual ~CollisionBackend() = default;
+
+    /// The name configs select this backend by.
+    virtual std::string name() const = 0;
+
+    /// A model of `mesh` (in its own frame, mm). The model keeps this backend, and through it
+    /// the plugin library, alive when the backend is owned by a std::shared_ptr.
+    std::shared_ptr<const CollisionModel> createModel(const geometry::TriMesh& mesh) const
+    {
+        std::shared_ptr<const CollisionModel> model = guarded([&] { return doCreateModel(mesh); });
+        std::shared_ptr<const CollisionBackend> self = weak_from_this().lock();
+        if (!self || !model)
+            return model;
+        struct Holder
+        {
+            std::shared_ptr<const CollisionBackend> backend; // destroyed last
+            std::shared_ptr<const CollisionModel> model;
+        };
+        auto holder = std::make_shared<Holder>(Holder{std::move(self), model});
+        return std::shared_ptr<const CollisionModel>(holder, model.get());
+    }
+
+    CollisionResult collide(const CollisionModel& a, const Eigen::Isometry3d& poseA,
+                            const CollisionModel& b, const Eigen::Isometry3d& poseB,
+                            const CollisionRequest& request) const
+    {
+        return guarded([&] { return doCollide(a, poseA, b, poseB, request); });
+    }
+
+    DistanceResult distance(const CollisionModel& a, const Eigen::Isometry3d& poseA,
+                            const CollisionModel& b, const Eigen::Isometry3d& poseB,
+                            const DistanceRequest& request) const
+    {
+        return guarded([&] { return doDistance(a, poseA, b, poseB, request); });
+    }
+
+protected:
+    virtual std::shared_ptr<const CollisionModel> doCreateModel(const geometry::TriMesh& mesh) const = 0;
+    virtual CollisionResult doCollide(const CollisionModel& a, const Eigen::Isometry3d& poseA,
+                                      const CollisionModel& b, const Eigen::Isometry3d& poseB,
+                                      const CollisionRequest& request) const = 0;
+    virtual DistanceResult doDistance(const CollisionModel& a, const Eigen::Isometry3d& poseA,
+                                      const CollisionModel& b, const Eigen::Isometry3d& poseB,
+                                      const DistanceRequest& request) const = 0;
+
+private:
+    template <class Call>
+    auto guarded(Call&& call) const -> decltype(call())
+    {
+        return plugin::guardedCall(kPluginKind, name(), std::forward<Call>(call));
+    }
+};
+
+} // namespace simox::collision

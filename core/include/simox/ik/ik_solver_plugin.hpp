@@ -1,0 +1,64 @@
+#pragma once
+
+#include <simox/plugin/guarded_call.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace simox::ik
+{
+
+/// An inverse kinematics problem over any kinematic chain, described by functions so solvers
+/// need not know the robot model.
+struct IkProblem
+{
+    std::size_t dof = 0;
+    Eigen::VectorXd lowerLimits;
+    Eigen::VectorXd upperLimits;
+    /// The pose (mm) of the controlled frame for joint values q (size dof). Must be thread-safe
+    /// if the solver says it runs in parallel.
+    std::function<Eigen::Isometry3d(const Eigen::VectorXd& q)> forwardKinematics;
+    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+    /// Where to start; empty means the middle of the limits.
+    Eigen::VectorXd seed;
+    double positionTolerance = 1.0;      // mm
+    double orientationTolerance = 0.01;  // rad
+    int maxIterations = 200;
+};
+
+struct IkResult
+{
+    bool success = false;
+    Eigen::VectorXd q;
+    double positionError = 0.0;     // mm
+    double orientationError = 0.0;  // rad
+    int iterations = 0;
+    /// Why the solver stopped, for humans.
+    std::string message;
+};
+
+/// Plugin kind "ik-solver": solves an IkProblem. Solving is const: one solver may serve many
+/// threads.
+class IkSolverPlugin
+{
+public:
+    static constexpr const char* kPluginKind = "ik-solver";
+
+    virtual ~IkSolverPlugin() = default;
+
+    virtual std::string name() const = 0;
+
+    IkResult solve(const IkProblem& problem) const
+    {
+        return plugin::guardedCall(kPluginKind, name(), [&] { return doSolve(problem); });
+    }
+
+protected:
+    virtual IkResult doSolve(const IkProblem& problem) const = 0;
+};
+
+} // namespace simox::ik

@@ -1,0 +1,263 @@
+#include <simox/core/version.hpp>
+#include <simox/plugin/plugin_registry.hpp>
+
+#include <VirtualRobot/VirtualRobotException.h>
+
+#include <boost/dll/shared_library.hpp>
+#include <boost/system/system_error.hpp>
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <array>
+#include <fstream>
+#include <mutex>
+
+namespace simox::plugin
+{
+
+namespace
+{
+
+std::string versionString(int major, int minor, int patch)
+{
+    return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(patch);
+}
+
+bool hasElfHeader(const std::filesystem::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::array<char, 4> magic{};
+    in.read(magic.data(), magic.size());
+    return in.gcount() == 4 && magic == std::array<char, 4>{'\x7f', 'E', 'L', 'F'};
+}
+
+/// Boost.DLL resets dlerror() on failure, so ask the loader again for its own words.
+std::string dlopenError(const std::filesystem::path& file)
+{
+    void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle != nullptr)
+    {
+        dlclose(handle);
+        return "the loader failed once and then succeeded";
+    }
+    const char* message = dlerror();
+    return message != nullptr ? message : "unknown loader error";
+}
+
+} // namespace
+
+struct PluginRegistry::Impl
+{
+    struct Entry
+    {
+        PluginInfo info;
+        const PluginDescriptor* descriptor = nullptr;
+        /// Null for built-in implementations.
+        std::shared_ptr<boost::dll::shared_library> library;
+    };
+
+    mutable std::mutex mutex;
+    std::vector<Entry> entries;
+    std::vector<std::filesystem::path> filesSeen;
+
+    const Entry* findLoaded(const std::string& kind, const std::string& name) const
+    {
+        for (const Entry& entry : entries)
+            if (entry.info.loaded() && entry.info.kind == kind && entry.info.name == name)
+                return &entry;
+        return nullptr;
+    }
+
+    /// Records `entry`, or refuses it when its name is taken. Caller holds the mutex.
+    PluginInfo add(Entry entry)
+    {
+        if (entry.info.loaded())
+        {
+            if (const Entry* first = findLoaded(entry.info.kind, entry.info.name))
+            {
+                entry.info.status = PluginStatus::Refused;
+                entry.info.reason = "duplicate name: a " + entry.info.kind + " plugin named '" +
+                                    entry.info.name + "' was already registered from " +
+                                    (first->info.builtIn() ? "the built-in implementations"
+                                                           : first->info.file) +
+                                    "; the first one found is used";
+                entry.library.reset();
+                entry.descriptor = nullptr;
+            }
+        }
+        entries.push_back(std::move(entry));
+        return entries.back().info;
+    }
+};
+
+PluginRegistry::PluginRegistry() : impl_(std::make_unique<Impl>()) {}
+PluginRegistry::~PluginRegistry() = default;
+PluginRegistry::PluginRegistry(PluginRegistry&&) noexcept = default;
+PluginRegistry& PluginRegistry::operator=(PluginRegistry&&) noexcept = default;
+
+void PluginRegistry::addBuiltin(const PluginDescriptor& descriptor)
+{
+    if (descriptor.abiVersion != kPluginAbiVersion || descriptor.kind == nullptr ||
+        descriptor.name == nullptr || descriptor.create == nullptr || descriptor.destroy == nullptr)
+        throw VirtualRobot::VirtualRobotException(
+            "PluginRegistry::addBuiltin: expected a complete descriptor of ABI version " +
+            std::to_string(kPluginAbiVersion) + ", got ABI version " +
+            std::to_string(descriptor.abiVersion));
+    Impl::Entry entry;
+    entry.info.name = descriptor.name;
+    entry.info.kind = descriptor.kind;
+    entry.info.description = descriptor.description != nullptr ? descriptor.description : "";
+    entry.info.coreVersion = versionString(descriptor.coreVersionMajor, descriptor.coreVersionMinor,
+                                           descriptor.coreVersionPatch);
+    entry.descriptor = &descriptor;
+    std::lock_guard lock(impl_->mutex);
+    impl_->add(std::move(entry));
+}
+
+PluginInfo PluginRegistry::loadLibrary(const std::filesystem::path& file)
+{
+    std::error_code error;
+    std::filesystem::path canonical = std::filesystem::weakly_canonical(file, error);
+    if (error)
+        canonical = std::filesystem::absolute(file);
+
+    std::lock_guard lock(impl_->mutex);
+    for (const Impl::Entry& entry : impl_->entries)
+        if (entry.info.file == canonical.string())
+            return entry.info;
+
+    Impl::Entry entry;
+    entry.info.file = canonical.string();
+    auto refuse = [&](std::string reason)
+    {
+        entry.info.status = PluginStatus::Refused;
+        entry.info.reason = std::move(reason);
+        entry.library.reset();
+        entry.descriptor = nullptr;
+        return impl_->add(std::move(entry));
+    };
+
+    if (!std::filesystem::is_regular_file(canonical))
+        return refuse("not a file");
+    if (!hasElfHeader(canonical))
+        return refuse("not a loadable library: the file is not a shared library (no ELF header)");
+    try
+    {
+        entry.library = std::make_shared<boost::dll::shared_library>(
+            canonical.string(), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+    }
+    catch (const boost::system::system_error&)
+    {
+        return refuse("not a loadable library: " + dlopenError(canonical));
+    }
+    if (!entry.library->has(kDescriptorSymbol))
+        return refuse(std::string("missing descriptor: the library exports no symbol '") +
+                      kDescriptorSymbol + "' (not a Simox plugin, or SIMOX_PLUGIN(...) was not used)");
+
+    const auto& descriptor = entry.library->get<const PluginDescriptor>(kDescriptorSymbol);
+    // Only abiVersion may be read before it is checked: the rest of the layout depends on it.
+    if (descriptor.abiVersion != kPluginAbiVersion)
+        return refuse("ABI mismatch: the plugin has plugin ABI version " +
+                      std::to_string(descriptor.abiVersion) + ", this Simox expects " +
+                      std::to_string(kPluginAbiVersion) + "; rebuild the plugin against this Simox");
+    entry.info.coreVersion = versionString(descriptor.coreVersionMajor, descriptor.coreVersionMinor,
+                                           descriptor.coreVersionPatch);
+    if (descriptor.coreVersionMajor != SIMOX_VERSION_MAJOR)
+        return refuse("ABI mismatch: the plugin was built against Simox core " + entry.info.coreVersion +
+                      ", this is " + SIMOX_VERSION_STRING + "; major versions must match");
+    if (descriptor.kind == nullptr || descriptor.name == nullptr || descriptor.create == nullptr ||
+        descriptor.destroy == nullptr || descriptor.name[0] == '\0' || descriptor.kind[0] == '\0')
+        return refuse("incomplete descriptor: kind, name, create and destroy must all be set");
+    entry.info.name = descriptor.name;
+    entry.info.kind = descriptor.kind;
+    entry.info.description = descriptor.description != nullptr ? descriptor.description : "";
+    entry.descriptor = &descriptor;
+    return impl_->add(std::move(entry));
+}
+
+void PluginRegistry::loadDirectory(const std::filesystem::path& directory)
+{
+    std::error_code error;
+    if (!std::filesystem::is_directory(directory, error))
+        return;
+    std::vector<std::filesystem::path> files;
+    const std::string suffix = boost::dll::shared_library::suffix().string();
+    for (const auto& item : std::filesystem::directory_iterator(directory, error))
+        if (item.path().extension() == suffix)
+            files.push_back(item.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& file : files)
+        loadLibrary(file);
+}
+
+std::vector<PluginInfo> PluginRegistry::plugins() const
+{
+    std::lock_guard lock(impl_->mutex);
+    std::vector<PluginInfo> infos;
+    for (const Impl::Entry& entry : impl_->entries)
+        infos.push_back(entry.info);
+    return infos;
+}
+
+std::vector<std::string> PluginRegistry::names(const std::string& kind) const
+{
+    std::lock_guard lock(impl_->mutex);
+    std::vector<std::string> result;
+    for (const Impl::Entry& entry : impl_->entries)
+        if (entry.info.loaded() && entry.info.kind == kind)
+            result.push_back(entry.info.name);
+    return result;
+}
+
+bool PluginRegistry::contains(const std::string& kind, const std::string& name) const
+{
+    std::lock_guard lock(impl_->mutex);
+    return impl_->findLoaded(kind, name) != nullptr;
+}
+
+PluginRegistry::Instance PluginRegistry::createInstance(const std::string& kind, const std::string& name)
+{
+    std::unique_lock lock(impl_->mutex);
+    const Impl::Entry* found = impl_->findLoaded(kind, name);
+    if (found == nullptr)
+    {
+        std::string message = "no " + kind + " plugin named '" + name + "'";
+        for (const Impl::Entry& entry : impl_->entries)
+            if (!entry.info.loaded() && entry.info.kind == kind && entry.info.name == name)
+                message += "; " + entry.info.file + " was refused: " + entry.info.reason;
+        std::string available;
+        for (const Impl::Entry& entry : impl_->entries)
+            if (entry.info.loaded() && entry.info.kind == kind)
+                available += (available.empty() ? "" : ", ") + entry.info.name;
+        message += "; available: " + (available.empty() ? std::string("(none)") : available);
+        throw VirtualRobot::VirtualRobotException(message);
+    }
+    const PluginDescriptor* descriptor = found->descriptor;
+    std::shared_ptr<boost::dll::shared_library> library = found->library;
+    const std::string where = found->info.builtIn() ? "built-in" : found->info.file;
+    // The factory may take long (a backend connecting to hardware): do not block the registry.
+    lock.unlock();
+
+    std::array<char, 1024> error{};
+    void* object = descriptor->create(error.data(), error.size());
+    if (object == nullptr)
+    {
+        const std::string reason = std::string("factory failed: ") +
+                                   (error[0] != '\0' ? error.data() : "it returned no object");
+        lock.lock();
+        for (Impl::Entry& entry : impl_->entries)
+            if (entry.descriptor == descriptor && entry.info.loaded())
+            {
+                entry.info.status = PluginStatus::Refused;
+                entry.info.reason = reason;
+            }
+        throw VirtualRobot::VirtualRobotException(where + ": " + kind + " plugin '" + name +
+                                                  "' refused: " + reason);
+    }
+    PluginDestroy destroy = descriptor->destroy;
+    // The library is captured by the deleter: it stays loaded while the object lives.
+    return Instance{object, [destroy, library](void* instance) { destroy(instance); }};
+}
+
+} // namespace simox::plugin
