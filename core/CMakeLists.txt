@@ -1,6 +1,6 @@
 # libsimox-core: the model, the math, the file formats, the interfaces, the plugin registry.
-# Each module lists its own sources in core/src/<module>/sources.cmake, so that modules can
-# grow without touching this file.
+# Each module lists its own sources in a sources.cmake beside them (core/src/<module>/..., at
+# any depth), so that modules can grow without touching this file.
 add_library(simox-core SHARED)
 add_library(Simox::core ALIAS simox-core)
 set_target_properties(simox-core PROPERTIES OUTPUT_NAME simox-core VERSION ${PROJECT_VERSION}
@@ -21,13 +21,11 @@ target_compile_definitions(simox-core PRIVATE
   SIMOX_BUILD_PLUGIN_DIR="${SIMOX_BUILD_PLUGIN_DIR}")
 simox_project_target(simox-core)
 
-file(GLOB SIMOX_CORE_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/src
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
-list(SORT SIMOX_CORE_MODULES)
-foreach(module ${SIMOX_CORE_MODULES})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/sources.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/sources.cmake)
-  endif()
+file(GLOB_RECURSE SIMOX_CORE_SOURCE_LISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/sources.cmake
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/*/sources.cmake)
+list(SORT SIMOX_CORE_SOURCE_LISTS)
+foreach(list_file ${SIMOX_CORE_SOURCE_LISTS})
+  include(${list_file})
 endforeach()
 
 install(TARGETS simox-core EXPORT SimoxTargets
