@@ -15,6 +15,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(SimoxWarnings)
+include(SimoxPlugin)
 
 option(SIMOX_WERROR "Treat warnings in the project's own code as errors" ON)
 option(SIMOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

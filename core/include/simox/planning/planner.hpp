@@ -155,13 +155,13 @@ protected:
             if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>)
             {
                 if (!std::holds_alternative<T>(value))
-                    throw wrongType(key, std::is_same_v<T, bool> ? "boolean" : "string", value);
+                    throw wrongType(key, std::is_same_v<T, bool> ? "a boolean" : "a string", value);
                 member = std::get<T>(value);
             }
             else if constexpr (std::is_integral_v<T>)
             {
                 if (!std::holds_alternative<std::int64_t>(value))
-                    throw wrongType(key, "integer", value);
+                    throw wrongType(key, "an integer", value);
                 member = static_cast<T>(std::get<std::int64_t>(value));
             }
             else
@@ -171,7 +171,7 @@ protected:
                 else if (std::holds_alternative<double>(value))
                     member = static_cast<T>(std::get<double>(value));
                 else
-                    throw wrongType(key, "float", value);
+                    throw wrongType(key, "a float", value);
             }
         };
         params_[key] = std::move(param);
@@ -198,7 +198,7 @@ private:
                                                   const plugin::OptionValue& got) const
     {
         return VirtualRobot::VirtualRobotException("planner '" + name() + "' parameter '" + key +
-                                                   "': expected a " + expected + ", got " +
+                                                   "': expected " + expected + ", got " +
                                                    plugin::optionTypeName(got) + " " +
                                                    plugin::optionToString(got));
     }

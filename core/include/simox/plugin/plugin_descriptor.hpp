@@ -85,6 +85,16 @@ void* createGuarded(char* error, std::size_t errorSize) noexcept
     return nullptr;
 }
 
+constexpr bool sameText(const char* a, const char* b) noexcept
+{
+    while (*a != '\0' && *a == *b)
+    {
+        ++a;
+        ++b;
+    }
+    return *a == *b;
+}
+
 template <class Interface>
 void destroyGuarded(void* object) noexcept
 {
@@ -115,6 +125,19 @@ constexpr PluginDescriptor makeDescriptor(const char* name, const char* descript
 
 } // namespace simox::plugin
 
+// simox_add_plugin(NAME n KIND k ...) defines these, so a SIMOX_PLUGIN that disagrees with the
+// build files fails to compile instead of loading under an unexpected name.
+#if defined(SIMOX_PLUGIN_EXPECTED_NAME) && defined(SIMOX_PLUGIN_EXPECTED_KIND)
+#define SIMOX_PLUGIN_CHECK_BUILD_NAME(KIND_INTERFACE, NAME)                                       \
+    static_assert(::simox::plugin::detail::sameText(NAME, SIMOX_PLUGIN_EXPECTED_NAME),            \
+                  "SIMOX_PLUGIN name differs from simox_add_plugin(NAME ...)");                   \
+    static_assert(::simox::plugin::detail::sameText(KIND_INTERFACE::kPluginKind,                  \
+                                                    SIMOX_PLUGIN_EXPECTED_KIND),                  \
+                  "the interface's kPluginKind differs from simox_add_plugin(KIND ...)")
+#else
+#define SIMOX_PLUGIN_CHECK_BUILD_NAME(KIND_INTERFACE, NAME) static_assert(true, "")
+#endif
+
 /// Declares the plugin of this shared library: exactly one per library, in one source file.
 ///
 ///     SIMOX_PLUGIN(simox::planning::Planner, MyRrt, "my-rrt", "RRT-Connect with goal bias");
@@ -122,6 +145,7 @@ constexpr PluginDescriptor makeDescriptor(const char* name, const char* descript
 /// It exports the C symbol `simox_plugin_descriptor`, the only symbol the library needs to
 /// make visible (everything else stays hidden).
 #define SIMOX_PLUGIN(KIND_INTERFACE, IMPL_CLASS, NAME, DESCRIPTION)                                \
+    SIMOX_PLUGIN_CHECK_BUILD_NAME(KIND_INTERFACE, NAME);                                           \
     extern "C" BOOST_SYMBOL_EXPORT const ::simox::plugin::PluginDescriptor simox_plugin_descriptor; \
     const ::simox::plugin::PluginDescriptor simox_plugin_descriptor =                              \
         ::simox::plugin::makeDescriptor<KIND_INTERFACE, IMPL_CLASS>(NAME, DESCRIPTION)

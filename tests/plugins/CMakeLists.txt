@@ -1,0 +1,37 @@
+# Plugin registry, configuration, the simox plugins/config commands and the SDK.
+
+# Deliberately good and broken plugins, in a folder of their own so no other test loads them.
+set(SIMOX_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixture-plugins)
+set(fixture_targets)
+# fixture file:plugin name, as its SIMOX_PLUGIN line says.
+foreach(entry greeter_hello:hello greeter_hello_again:hello throwing_factory:unlicensed throwing_non_std:odd)
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 fixture)
+  list(GET entry 1 plugin_name)
+  simox_add_plugin(NAME ${plugin_name} KIND test-greeter TARGET simox-test-${fixture} MODULE NO_INSTALL
+    SOURCES fixtures/${fixture}.cpp OUTPUT_DIRECTORY ${SIMOX_TEST_PLUGIN_DIR})
+  set_target_properties(simox-test-${fixture} PROPERTIES PREFIX "" OUTPUT_NAME ${fixture})
+  list(APPEND fixture_targets simox-test-${fixture})
+endforeach()
+# These do not use SIMOX_PLUGIN (or are no plugins at all), so they are plain modules.
+foreach(fixture wrong_abi wrong_core_major no_descriptor undefined_symbol)
+  add_library(simox-test-${fixture} MODULE fixtures/${fixture}.cpp)
+  target_link_libraries(simox-test-${fixture} PRIVATE Simox::core)
+  set_target_properties(simox-test-${fixture} PROPERTIES PREFIX "" OUTPUT_NAME ${fixture}
+    LIBRARY_OUTPUT_DIRECTORY ${SIMOX_TEST_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
+  simox_project_target(simox-test-${fixture})
+  list(APPEND fixture_targets simox-test-${fixture})
+endforeach()
+# A text file that only looks like a library.
+file(MAKE_DIRECTORY ${SIMOX_TEST_PLUGIN_DIR})
+file(WRITE ${SIMOX_TEST_PLUGIN_DIR}/not_a_library.so "This is a text file, not a shared library.\n")
+add_custom_target(simox-test-plugin-fixtures DEPENDS ${fixture_targets})
+
+simox_add_test(test_plugin_registry SOURCES test_plugin_registry.cpp test_plugin_interfaces.cpp)
+simox_add_test(test_plugin_config SOURCES test_plugin_config.cpp)
+foreach(test test_plugin_registry test_plugin_config)
+  add_dependencies(${test} simox-test-plugin-fixtures)
+  target_compile_definitions(${test} PRIVATE SIMOX_TEST_PLUGIN_DIR="${SIMOX_TEST_PLUGIN_DIR}")
+  target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+  target_link_libraries(${test} PRIVATE ${CMAKE_DL_LIBS})
+endforeach()
