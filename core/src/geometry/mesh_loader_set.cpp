@@ -1,0 +1,89 @@
+#include <simox/geometry/mesh_loader_set.hpp>
+#include <simox/geometry/obj_loader.hpp>
+#include <simox/geometry/stl_loader.hpp>
+
+#include <VirtualRobot/VirtualRobotException.h>
+
+#include <cctype>
+
+namespace simox::geometry
+{
+namespace
+{
+
+/// The first bytes of a file, printable, for "unknown format" messages.
+std::string describeHead(const std::string& head)
+{
+    std::string out;
+    for (std::size_t i = 0; i < head.size() && out.size() < 24; ++i)
+    {
+        const auto c = static_cast<unsigned char>(head[i]);
+        if (c == '\n' || c == '\r')
+            break;
+        out += std::isprint(c) ? static_cast<char>(c) : '?';
+    }
+    return out;
+}
+
+} // namespace
+
+MeshLoaderSet::MeshLoaderSet()
+    : loaders_{std::make_shared<StlLoader>(), std::make_shared<ObjLoader>()}
+{
+}
+
+MeshLoaderSet::MeshLoaderSet(std::vector<std::shared_ptr<const MeshLoader>> loaders)
+    : loaders_(std::move(loaders))
+{
+}
+
+void MeshLoaderSet::add(std::shared_ptr<const MeshLoader> loader)
+{
+    if (loader)
+        loaders_.push_back(std::move(loader));
+}
+
+void MeshLoaderSet::prepend(std::shared_ptr<const MeshLoader> loader)
+{
+    if (loader)
+        loaders_.insert(loaders_.begin(), std::move(loader));
+}
+
+const MeshLoader* MeshLoaderSet::find(const std::string& name) const
+{
+    for (const auto& loader : loaders_)
+        if (loader->name() == name)
+            return loader.get();
+    return nullptr;
+}
+
+const MeshLoader* MeshLoaderSet::loaderFor(const MeshFileHeader& header) const
+{
+    for (const auto& loader : loaders_)
+        if (loader->canRead(header))
+            return loader.get();
+    return nullptr;
+}
+
+MeshLoadResult MeshLoaderSet::load(const std::filesystem::path& path,
+                                   const MeshLoadOptions& options) const
+{
+    const MeshFileHeader header = MeshFileHeader::read(path);
+    if (header.fileSize == 0)
+        throw VirtualRobot::VirtualRobotException(path.string() + ": mesh file is empty");
+    const MeshLoader* loader = loaderFor(header);
+    if (loader == nullptr)
+    {
+        std::string names;
+        for (const auto& l : loaders_)
+            names += (names.empty() ? "" : ", ") + l->name();
+        throw VirtualRobot::VirtualRobotException(
+            path.string() + ": unknown mesh format (file begins with \"" +
+            describeHead(header.head) + "\"); loaders tried: " + (names.empty() ? "none" : names));
+    }
+    MeshLoadResult result = loader->load(path, options);
+    result.loader = loader->name();
+    return result;
+}
+
+} // namespace simox::geometry
