@@ -1,0 +1,16 @@
+#pragma once
+
+#include <VirtualRobot/Sensor/Sensor.h>
+
+namespace VirtualRobot
+{
+
+/// A position sensor frame (<Sensor type='position'>).
+class SIMOX_CORE_EXPORT PositionSensor : public Sensor
+{
+private:
+    friend class Robot;
+    using Sensor::Sensor;
+};
+
+} // namespace VirtualRobot
