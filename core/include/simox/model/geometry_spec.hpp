@@ -1,15 +1,11 @@
 #pragma once
 
+#include <simox/geometry/primitives.hpp>
 #include <simox/geometry/tri_mesh.hpp>
 
 #include <memory>
 #include <string>
 #include <vector>
-
-namespace simox::geometry
-{
-struct PlacedPrimitive;
-}
 
 namespace simox::model
 {
@@ -35,9 +31,11 @@ struct CoordinateAxisSpec
 struct GeometrySpec
 {
     bool present = false; ///< the tag was there and enabled
+    /// <Visualization useAsCollisionModel> / <UseAsCollisionModel/>: the visual is the collision model.
+    bool useAsCollisionModel = false;
     std::vector<MeshFileRef> files;
     /// Exact primitive shapes (mm) in the owner's frame, placements already accumulated.
-    std::vector<std::shared_ptr<const geometry::PlacedPrimitive>> primitives;
+    std::vector<geometry::PlacedPrimitive> primitives;
     /// Triangles in the owner's frame (mm); null until loaded, or when nothing could be loaded.
     std::shared_ptr<const geometry::TriMesh> mesh;
 

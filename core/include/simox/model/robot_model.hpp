@@ -144,6 +144,7 @@ public:
     const std::vector<NodeSetEntry>& nodeSets() const { return nodeSets_; }
     const std::vector<EndEffectorEntry>& endEffectors() const { return endEffectors_; }
     const std::vector<SensorEntry>& sensors() const { return sensors_; }
+    std::vector<SensorEntry>& sensors() { return sensors_; }
     const std::string& rootName() const { return rootName_; }
     const std::string& type() const { return type_; }
 
