@@ -43,7 +43,7 @@ struct PluginPathEntry
 
 /// The places loadConfig() reads, given explicitly so tests and tools need not touch the
 /// process environment. Each is optional ("" / empty path = skip).
-struct ConfigSearch
+struct SIMOX_CORE_EXPORT ConfigSearch
 {
     std::filesystem::path commandLineFile;   ///< --config FILE (must exist if given)
     std::filesystem::path environmentFile;   ///< $SIMOX_CONFIG (must exist if set)

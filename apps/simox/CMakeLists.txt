@@ -1,0 +1,10 @@
+# The `simox` command line tool: one file per command in commands/, listed in main.cpp's table.
+find_package(nlohmann_json 3 REQUIRED)
+file(GLOB SIMOX_TOOL_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_executable(simox main.cpp command_line.cpp ${SIMOX_TOOL_COMMANDS})
+target_include_directories(simox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(simox PRIVATE Simox::core nlohmann_json::nlohmann_json)
+# bin/ -> lib/, so an install in any prefix finds its libsimox-core.
+set_target_properties(simox PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+simox_project_target(simox)
+install(TARGETS simox RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,20 @@
+#pragma once
+
+// The commands of the `simox` tool. Adding one: write commands/<name>.cpp defining
+// `int run<Name>(int argc, char** argv)`, declare it here and add one line to kCommands in
+// main.cpp. argv[0] is the command's name; report errors by throwing (see command_line.hpp).
+
+namespace simox::tool
+{
+
+struct Command
+{
+    const char* name;
+    const char* help; ///< one line for `simox --help`
+    int (*run)(int argc, char** argv);
+};
+
+int runPlugins(int argc, char** argv);
+int runConfig(int argc, char** argv);
+
+} // namespace simox::tool

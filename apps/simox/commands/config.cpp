@@ -1,0 +1,93 @@
+// simox config [--json] [--config FILE]: the effective configuration and where each value came from.
+#include "command_line.hpp"
+#include "commands.hpp"
+
+#include <simox/plugin/plugin_discovery.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <iomanip>
+#include <iostream>
+
+namespace simox::tool
+{
+
+namespace
+{
+
+constexpr const char* kHelp = R"(usage: simox config [--json] [--config FILE]
+
+Prints the effective configuration: the built-in defaults, overridden in turn by
+$XDG_CONFIG_HOME/simox/simox.toml (or ~/.config/...), ./simox.toml, $SIMOX_CONFIG and
+--config FILE, with the origin (FILE:LINE or built-in default) of every value, then checks
+the selected backends against the plugins found.
+Exit status: 0, or 2 for a bad configuration (reported as FILE:LINE: message).
+)";
+
+nlohmann::json toJson(const plugin::OptionValue& value)
+{
+    return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
+}
+
+nlohmann::json originJson(const plugin::ConfigOrigin& origin)
+{
+    return {{"origin", origin.toString()},
+            {"file", origin.builtInDefault() ? nlohmann::json() : nlohmann::json(origin.file)},
+            {"line", origin.line}};
+}
+
+} // namespace
+
+int runConfig(int argc, char** argv)
+{
+    const CommonOptions options = parseCommonOptions(argc, argv);
+    if (options.help)
+    {
+        std::cout << kHelp;
+        return 0;
+    }
+    rejectExtraArguments(options, "config");
+    const plugin::Config config = loadToolConfig(options);
+    const plugin::PluginRegistry registry = plugin::discoverPlugins(config);
+    config.validate(registry);
+
+    if (options.json)
+    {
+        nlohmann::json result;
+        result["files"] = config.files();
+        result["values"] = nlohmann::json::object();
+        for (const auto& [key, entry] : config.entries())
+        {
+            nlohmann::json value = originJson(entry.origin);
+            value["value"] = toJson(entry.value);
+            result["values"][key] = value;
+        }
+        result["plugin_paths"] = nlohmann::json::array();
+        for (const plugin::PluginPathEntry& path : config.pluginPaths())
+        {
+            nlohmann::json value = originJson(path.origin);
+            value["path"] = path.path.string();
+            result["plugin_paths"].push_back(value);
+        }
+        std::cout << result.dump(2) << '\n';
+        return 0;
+    }
+
+    std::cout << "files read (later ones take precedence):\n";
+    if (config.files().empty())
+        std::cout << "  (none: built-in defaults only)\n";
+    for (const std::string& file : config.files())
+        std::cout << "  " << file << '\n';
+    std::cout << "\nvalues:\n";
+    for (const auto& [key, entry] : config.entries())
+        std::cout << "  " << std::left << std::setw(36) << (key + " = " + plugin::optionToString(entry.value))
+                  << "  # " << entry.origin.toString() << '\n';
+    std::cout << "\nplugin_paths:\n";
+    if (config.pluginPaths().empty())
+        std::cout << "  (none)\n";
+    for (const plugin::PluginPathEntry& path : config.pluginPaths())
+        std::cout << "  " << path.path.string() << "  # " << path.origin.toString() << '\n';
+    return 0;
+}
+
+} // namespace simox::tool

@@ -1,0 +1,71 @@
+#include "command_line.hpp"
+#include "commands.hpp"
+
+#include <VirtualRobot/VirtualRobotException.h>
+
+#include <cstring>
+#include <exception>
+#include <iostream>
+
+namespace
+{
+
+using simox::tool::Command;
+
+// One line per command.
+const Command kCommands[] = {
+    {"plugins", "list the plugins found, loaded and refused, and the backend each kind uses",
+     simox::tool::runPlugins},
+    {"config", "show the effective configuration and where each value came from",
+     simox::tool::runConfig},
+};
+
+void printHelp(std::ostream& out)
+{
+    out << "usage: simox <command> [options]   (simox <command> --help for its options)\n\ncommands:\n";
+    for (const Command& command : kCommands)
+    {
+        out << "  " << command.name;
+        for (std::size_t i = std::strlen(command.name); i < 10; ++i)
+            out << ' ';
+        out << command.help << '\n';
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    constexpr int kErrorStatus = 2;
+    if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)
+    {
+        printHelp(argc < 2 ? std::cerr : std::cout);
+        return argc < 2 ? kErrorStatus : 0;
+    }
+    for (const Command& command : kCommands)
+    {
+        if (std::strcmp(argv[1], command.name) != 0)
+            continue;
+        try
+        {
+            return command.run(argc - 1, argv + 1);
+        }
+        catch (const simox::tool::UsageError& e)
+        {
+            std::cerr << "simox: " << e.what() << '\n';
+        }
+        catch (const VirtualRobot::VirtualRobotException& e)
+        {
+            // what() already starts with FILE:LINE when the error is in a file.
+            std::cerr << (e.file().empty() ? "simox: " : "") << e.what() << '\n';
+        }
+        catch (const std::exception& e)
+        {
+            std::cerr << "simox: " << e.what() << '\n';
+        }
+        return kErrorStatus;
+    }
+    std::cerr << "simox: unknown command '" << argv[1] << "'\n\n";
+    printHelp(std::cerr);
+    return kErrorStatus;
+}
