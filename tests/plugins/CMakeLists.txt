@@ -35,3 +35,10 @@ foreach(test test_plugin_registry test_plugin_config)
   target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
   target_link_libraries(${test} PRIVATE ${CMAKE_DL_LIBS})
 endforeach()
+
+# The out-of-tree SDK build (installs into a temporary prefix; needs a complete build).
+add_test(NAME sdk_out_of_tree COMMAND ${CMAKE_COMMAND}
+  -DSIMOX_SOURCE_DIR=${CMAKE_SOURCE_DIR} -DSIMOX_BINARY_DIR=${CMAKE_BINARY_DIR}
+  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk-out-of-tree -DGENERATOR=${CMAKE_GENERATOR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_out_of_tree.cmake)
+set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 600 LABELS sdk RUN_SERIAL TRUE)

@@ -9,3 +9,5 @@ target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/config.cpp)
 target_link_libraries(simox-core PUBLIC Boost::headers PRIVATE Boost::filesystem tomlplusplus::tomlplusplus)
 target_compile_definitions(simox-core PRIVATE SIMOX_BUILD_LIBRARY_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+# Consumers of the installed package need C++17 for the public headers.
+target_compile_features(simox-core PUBLIC cxx_std_17)
