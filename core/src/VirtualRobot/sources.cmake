@@ -14,7 +14,18 @@ target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/Sensor/Sensor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/CollisionDetection/CollisionModel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Visualization/VisualizationNode.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/Visualization/Visualization.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/Visualization/Visualization.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Obstacle.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ManipulationObject.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Grasping/Grasp.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Grasping/GraspSet.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Scene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Trajectory.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/RuntimeEnvironment.cpp)
+
+# The project's own data folder is a default data path (spec 2.1, compile-time paths).
+set_property(SOURCE ${CMAKE_CURRENT_LIST_DIR}/RuntimeEnvironment.cpp APPEND PROPERTY
+  COMPILE_DEFINITIONS SIMOX_PROJECT_DATA_DIR="${SIMOX_PROJECT_DATA_DIR}")
 
 # Subfolders with their own lists (XML/ belongs to the loader).
 foreach(sub XML)
