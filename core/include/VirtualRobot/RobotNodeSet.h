@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ public:
     /// robot's own set object is returned. Throws for unknown node names or a duplicate set.
     static RobotNodeSetPtr createRobotNodeSet(const RobotPtr& robot, const std::string& name,
                                               const std::vector<std::string>& nodeNames,
+                                              const std::string& kinematicRootName = "",
+                                              const std::string& tcpName = "",
+                                              bool registerToRobot = false);
+    /// For `{"a", "b"}` (which would otherwise also match the node-pointer overload).
+    static RobotNodeSetPtr createRobotNodeSet(const RobotPtr& robot, const std::string& name,
+                                              std::initializer_list<const char*> nodeNames,
                                               const std::string& kinematicRootName = "",
                                               const std::string& tcpName = "",
                                               bool registerToRobot = false);

@@ -53,6 +53,15 @@ RobotNodeSetPtr RobotNodeSet::createRobotNodeSet(const RobotPtr& robot, const st
 }
 
 RobotNodeSetPtr RobotNodeSet::createRobotNodeSet(const RobotPtr& robot, const std::string& name,
+                                                 std::initializer_list<const char*> nodeNames,
+                                                 const std::string& kinematicRootName,
+                                                 const std::string& tcpName, bool registerToRobot)
+{
+    return createRobotNodeSet(robot, name, std::vector<std::string>(nodeNames.begin(), nodeNames.end()),
+                              kinematicRootName, tcpName, registerToRobot);
+}
+
+RobotNodeSetPtr RobotNodeSet::createRobotNodeSet(const RobotPtr& robot, const std::string& name,
                                                  const std::vector<RobotNodePtr>& nodes,
                                                  const RobotNodePtr& kinematicRoot,
                                                  const RobotNodePtr& tcp, bool registerToRobot)
