@@ -5,3 +5,15 @@ simox_add_test(test_geometry SOURCES
   test_mass_properties.cpp
   test_mesh_operations.cpp
   test_primitives.cpp)
+
+# Plugins linked directly as ordinary libraries (and also loaded through the registry).
+if(TARGET simox-mesh-loader-coin)
+  simox_add_test(test_coin_mesh_loader SOURCES test_coin_loader.cpp LIBS simox-mesh-loader-coin)
+endif()
+if(TARGET simox-mesh-loader-assimp)
+  simox_add_test(test_assimp_mesh_loader SOURCES test_assimp_loader.cpp LIBS simox-mesh-loader-assimp)
+endif()
+if(TARGET simox-mesh-loader-coin AND TARGET simox-mesh-loader-assimp)
+  simox_add_test(test_shared_meshes SOURCES test_shared_meshes.cpp
+    LIBS simox-mesh-loader-coin simox-mesh-loader-assimp)
+endif()

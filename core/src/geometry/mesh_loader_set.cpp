@@ -2,6 +2,8 @@
 #include <simox/geometry/obj_loader.hpp>
 #include <simox/geometry/stl_loader.hpp>
 
+#include <simox/plugin/plugin_registry.hpp>
+
 #include <VirtualRobot/VirtualRobotException.h>
 
 #include <cctype>
@@ -35,6 +37,25 @@ MeshLoaderSet::MeshLoaderSet()
 MeshLoaderSet::MeshLoaderSet(std::vector<std::shared_ptr<const MeshLoader>> loaders)
     : loaders_(std::move(loaders))
 {
+}
+
+MeshLoaderSet MeshLoaderSet::withPlugins(plugin::PluginRegistry& registry)
+{
+    MeshLoaderSet set;
+    for (const std::string& name : registry.names(MeshLoader::kPluginKind))
+    {
+        if (set.find(name) != nullptr)
+            continue;
+        try
+        {
+            set.add(registry.create<MeshLoader>(name));
+        }
+        catch (const VirtualRobot::VirtualRobotException&)
+        {
+            // Recorded as refused by the registry; the other loaders still work.
+        }
+    }
+    return set;
 }
 
 void MeshLoaderSet::add(std::shared_ptr<const MeshLoader> loader)

@@ -87,7 +87,9 @@ std::string joined(const std::vector<std::string>& messages)
     std::string out;
     for (const std::string& m : messages)
     {
-        std::string line = m;
+        std::string line;
+        for (char c : m) // Coin's messages span lines; keep each on one
+            line += (c == '\n' || c == '\t') ? ' ' : c;
         while (!line.empty() && (line.back() == '\n' || line.back() == ' '))
             line.pop_back();
         out += (out.empty() ? "" : "; ") + line;

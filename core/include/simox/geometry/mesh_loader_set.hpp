@@ -7,6 +7,11 @@
 #include <string>
 #include <vector>
 
+namespace simox::plugin
+{
+class PluginRegistry;
+} // namespace simox::plugin
+
 namespace simox::geometry
 {
 
@@ -22,6 +27,11 @@ public:
     MeshLoaderSet();
     /// Exactly the given loaders, in that order (no built-ins).
     explicit MeshLoaderSet(std::vector<std::shared_ptr<const MeshLoader>> loaders);
+
+    /// The built-ins followed by one instance of every mesh-loader plugin the registry has
+    /// loaded, in discovery order (a plugin named like a loader already present is skipped).
+    /// A plugin whose factory fails is left out; the registry records why.
+    static MeshLoaderSet withPlugins(plugin::PluginRegistry& registry);
 
     void add(std::shared_ptr<const MeshLoader> loader);
     void prepend(std::shared_ptr<const MeshLoader> loader);
