@@ -16,5 +16,6 @@ struct Command
 
 int runPlugins(int argc, char** argv);
 int runConfig(int argc, char** argv);
+int runMesh(int argc, char** argv);
 
 } // namespace simox::tool

@@ -18,6 +18,7 @@ const Command kCommands[] = {
      simox::tool::runPlugins},
     {"config", "show the effective configuration and where each value came from",
      simox::tool::runConfig},
+    {"mesh", "mesh file: triangle/vertex counts, box in mm, loader used", simox::tool::runMesh},
 };
 
 void printHelp(std::ostream& out)
