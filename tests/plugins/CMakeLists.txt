@@ -36,6 +36,14 @@ foreach(test test_plugin_registry test_plugin_config)
   target_link_libraries(${test} PRIVATE ${CMAKE_DL_LIBS})
 endforeach()
 
+if(TARGET simox)
+  find_package(nlohmann_json 3 REQUIRED)
+  simox_add_test(test_simox_tool SOURCES test_simox_tool.cpp LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(test_simox_tool simox simox-test-plugin-fixtures)
+  target_compile_definitions(test_simox_tool PRIVATE SIMOX_TEST_PLUGIN_DIR="${SIMOX_TEST_PLUGIN_DIR}"
+    SIMOX_TOOL="$<TARGET_FILE:simox>")
+endif()
+
 # The out-of-tree SDK build (installs into a temporary prefix; needs a complete build).
 add_test(NAME sdk_out_of_tree COMMAND ${CMAKE_COMMAND}
   -DSIMOX_SOURCE_DIR=${CMAKE_SOURCE_DIR} -DSIMOX_BINARY_DIR=${CMAKE_BINARY_DIR}

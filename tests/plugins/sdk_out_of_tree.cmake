@@ -24,8 +24,8 @@ file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR}/xdg)
 set(prefix ${WORK_DIR}/prefix)
 
-# Installing needs every installed target built; this is a no-op after a full build.
-run(${CMAKE_COMMAND} --build ${SIMOX_BINARY_DIR} -j2)
+# Like every CTest test, this one expects a built tree: install fails if an installed target is
+# missing.
 run(${CMAKE_COMMAND} --install ${SIMOX_BINARY_DIR} --prefix ${prefix})
 foreach(installed bin/simox lib/cmake/Simox/SimoxConfig.cmake lib/cmake/Simox/SimoxPlugin.cmake
     include/simox/plugin/plugin_descriptor.hpp include/simox/core/export.hpp)

@@ -36,8 +36,10 @@ protected:
         const auto deadline = Clock::now() + std::chrono::duration<double>(timeLimitSeconds);
         std::mt19937_64 generator(static_cast<std::uint64_t>(seed_));
 
-        Tree fromStart{{{start, -1}}};
-        Tree fromGoal{{{goal, -1}}};
+        Tree fromStart;
+        fromStart.nodes.push_back(Node{start, -1});
+        Tree fromGoal;
+        fromGoal.nodes.push_back(Node{goal, -1});
         if (motionValid(start, goal))
             return {{PlannerStatus::Code::ExactSolution, "direct connection"}, {start, goal}};
 
@@ -54,10 +56,11 @@ protected:
                 const int met = connect(*other, growing->nodes[static_cast<std::size_t>(added)].state);
                 if (met >= 0)
                 {
+                    // `added` is in the growing tree, `met` in the other; the path runs start tree first.
                     const bool growingIsStart = growing == &fromStart;
                     return {{PlannerStatus::Code::ExactSolution, std::to_string(iteration + 1) + " iterations"},
-                            joinPaths(growingIsStart ? fromStart : fromGoal, growingIsStart ? added : met,
-                                      growingIsStart ? fromGoal : fromStart, growingIsStart ? met : added)};
+                            joinPaths(fromStart, growingIsStart ? added : met, fromGoal,
+                                      growingIsStart ? met : added)};
                 }
             }
             std::swap(growing, other);
