@@ -1,8 +1,7 @@
 #pragma once
 
-#include <simox/plugin/config.hpp>
-
 #include <filesystem>
+#include <simox/plugin/config.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,7 +13,7 @@ namespace simox::tool
 /// Errors in files are VirtualRobotExceptions, printed as `FILE:LINE: message`.
 class UsageError : public std::runtime_error
 {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

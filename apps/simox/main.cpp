@@ -2,7 +2,6 @@
 #include "commands.hpp"
 
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -23,7 +22,8 @@ const Command kCommands[] = {
 
 void printHelp(std::ostream& out)
 {
-    out << "usage: simox <command> [options]   (simox <command> --help for its options)\n\ncommands:\n";
+    out << "usage: simox <command> [options]   (simox <command> --help for its "
+           "options)\n\ncommands:\n";
     for (const Command& command : kCommands)
     {
         out << "  " << command.name;

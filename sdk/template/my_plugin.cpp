@@ -1,9 +1,9 @@
 // Skeleton of a plugin. Pick the interface of your kind:
 //   collision      simox/collision/collision_backend.hpp      simox::collision::CollisionBackend
 //   mesh-loader    simox/geometry/mesh_loader.hpp             simox::geometry::MeshLoader
-//   visualization  simox/visualization/visualization_backend.hpp simox::visualization::VisualizationBackend
-//   ik-solver      simox/ik/ik_solver_plugin.hpp               simox::ik::IkSolverPlugin
-//   planner        simox/planning/planner.hpp                  simox::planning::Planner
+//   visualization  simox/visualization/visualization_backend.hpp
+//   simox::visualization::VisualizationBackend ik-solver      simox/ik/ik_solver_plugin.hpp
+//   simox::ik::IkSolverPlugin planner        simox/planning/planner.hpp simox::planning::Planner
 //   grasp-quality  simox/grasping/grasp_quality_measure.hpp    simox::grasping::GraspQualityMeasure
 // and implement its pure virtual functions (the do* hooks and name()).
 #include <simox/planning/planner.hpp>
@@ -15,7 +15,7 @@ namespace
 // Keep the class in an anonymous namespace: only the descriptor leaves the library.
 class MyPlanner final : public simox::planning::Planner
 {
-public:
+  public:
     // Must be default-constructible: the registry creates it through the descriptor's factory.
     // A constructor may throw; the registry then refuses the plugin and reports the message.
     MyPlanner()
@@ -26,22 +26,25 @@ public:
 
     std::string name() const override { return "my-planner"; }
 
-protected:
+  protected:
     simox::planning::PlannerResult doSolve(const simox::planning::State& start,
-                                           const simox::planning::State& goal, double timeLimitSeconds) override
+                                           const simox::planning::State& goal,
+                                           double timeLimitSeconds) override
     {
         static_cast<void>(timeLimitSeconds);
         // space() and checker() describe the problem; report failures in the status.
         if (!checker().isValid(space().interpolate(start, goal, 0.5)))
-            return {{simox::planning::PlannerStatus::Code::Timeout, "the straight line is blocked"}, {}};
+            return {{simox::planning::PlannerStatus::Code::Timeout, "the straight line is blocked"},
+                    {}};
         return {{simox::planning::PlannerStatus::Code::ExactSolution, ""}, {start, goal}};
     }
 
-private:
+  private:
     double myOption_ = 1.0;
 };
 
 } // namespace
 
 // Exactly once per library: interface, implementation, the NAME of simox_add_plugin, one line.
-SIMOX_PLUGIN(simox::planning::Planner, MyPlanner, "my-planner", "Goes straight if it can (template)");
+SIMOX_PLUGIN(simox::planning::Planner, MyPlanner, "my-planner",
+             "Goes straight if it can (template)");

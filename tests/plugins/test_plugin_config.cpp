@@ -1,12 +1,9 @@
-#include <simox/plugin/config.hpp>
-#include <simox/plugin/plugin_registry.hpp>
-
 #include <VirtualRobot/VirtualRobotException.h>
-
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <simox/plugin/config.hpp>
+#include <simox/plugin/plugin_registry.hpp>
 
 using simox::plugin::Config;
 using simox::plugin::ConfigSearch;
@@ -18,11 +15,12 @@ namespace
 /// A fresh folder per test with the four places loadConfig() reads.
 class ConfigFiles : public ::testing::Test
 {
-protected:
+  protected:
     void SetUp() override
     {
         root = std::filesystem::temp_directory_path() /
-               ("simox-config-test-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+               ("simox-config-test-" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         std::filesystem::remove_all(root);
         std::filesystem::create_directories(root / "xdg" / "simox");
         std::filesystem::create_directories(root / "cwd");
@@ -62,7 +60,7 @@ constexpr const char* kGreeterKindTable = "[test-greeter]\nbackend = \"salut\"\n
 
 class NamedGreeter
 {
-public:
+  public:
     static constexpr const char* kPluginKind = "test-greeter";
     virtual ~NamedGreeter() = default;
 };
@@ -94,16 +92,20 @@ TEST_F(ConfigFiles, WithoutFilesTheBuiltInDefaultsApply)
 
 TEST_F(ConfigFiles, EachLevelOverridesTheOnesBelowAndRecordsWhereTheValueCameFrom)
 {
-    const auto user = write("xdg/simox/simox.toml", "[collision]\nbackend = \"user\"\n[planner]\nbackend = \"user-planner\"\n");
+    const auto user =
+        write("xdg/simox/simox.toml",
+              "[collision]\nbackend = \"user\"\n[planner]\nbackend = \"user-planner\"\n");
     const auto environment = write("env.toml", "\n\n[collision]\nbackend = \"environment\"\n");
     const auto commandLine = write("cli.toml", "\n\n\n[collision]\nbackend = \"command-line\"\n");
 
     EXPECT_EQ(loadConfig(search).backend("collision"), "user");
-    EXPECT_EQ(loadConfig(search).find("collision.backend")->origin.toString(), user.string() + ":2");
+    EXPECT_EQ(loadConfig(search).find("collision.backend")->origin.toString(),
+              user.string() + ":2");
 
     const auto local = write("cwd/simox.toml", "\n[collision]\nbackend = \"local\"\n");
     EXPECT_EQ(loadConfig(search).backend("collision"), "local");
-    EXPECT_EQ(loadConfig(search).find("collision.backend")->origin.toString(), local.string() + ":3");
+    EXPECT_EQ(loadConfig(search).find("collision.backend")->origin.toString(),
+              local.string() + ":3");
 
     search.environmentFile = environment;
     EXPECT_EQ(loadConfig(search).backend("collision"), "environment");
@@ -117,8 +119,8 @@ TEST_F(ConfigFiles, EachLevelOverridesTheOnesBelowAndRecordsWhereTheValueCameFro
     EXPECT_EQ(all.backend("planner"), "user-planner");
     EXPECT_EQ(all.find("planner.backend")->origin.file, user.string());
     EXPECT_EQ(all.backend("ik-solver"), "jacobian");
-    EXPECT_EQ(all.files(), (std::vector<std::string>{user.string(), local.string(), environment.string(),
-                                                     commandLine.string()}));
+    EXPECT_EQ(all.files(), (std::vector<std::string>{user.string(), local.string(),
+                                                     environment.string(), commandLine.string()}));
 }
 
 TEST_F(ConfigFiles, ExplicitFilesMustExist)
@@ -173,27 +175,31 @@ TEST_F(ConfigFiles, ASyntaxErrorNamesFileAndLine)
 TEST_F(ConfigFiles, AWrongTypeNamesFileLineKeyAndTypes)
 {
     EXPECT_EQ(errorFor("\n[collision]\nbackend = 5\n"),
-              (root / "bad.toml").string() + ":3: collision.backend: expected a string, got integer");
+              (root / "bad.toml").string() +
+                  ":3: collision.backend: expected a string, got integer");
     EXPECT_EQ(errorFor("plugin_paths = \"/opt\"\n"),
-              (root / "bad.toml").string() + ":1: plugin_paths: expected an array of strings, got string");
+              (root / "bad.toml").string() +
+                  ":1: plugin_paths: expected an array of strings, got string");
     EXPECT_EQ(errorFor("plugin_paths = [\"/opt\",\n 3]\n"),
               (root / "bad.toml").string() + ":2: plugin_paths: expected a string, got integer");
     EXPECT_EQ(errorFor("[planner.saba]\nsampling_size = [1, 2]\n"),
-              (root / "bad.toml").string() +
-                  ":2: planner.saba.sampling_size: expected a boolean, integer, float or string, got array");
+              (root / "bad.toml").string() + ":2: planner.saba.sampling_size: expected a boolean, "
+                                             "integer, float or string, got array");
     EXPECT_EQ(errorFor("[collision]\ntolerance = 3\n"),
               (root / "bad.toml").string() +
-                  ":2: collision.tolerance: expected 'backend' or a [collision.tolerance] table of options, got a integer");
+                  ":2: collision.tolerance: expected 'backend' or a [collision.tolerance] table of "
+                  "options, got a integer");
     EXPECT_EQ(errorFor("backend = \"pqp\"\n"),
-              (root / "bad.toml").string() +
-                  ":1: unknown key 'backend': expected plugin_paths or a [kind] table (e.g. [collision])");
+              (root / "bad.toml").string() + ":1: unknown key 'backend': expected plugin_paths or "
+                                             "a [kind] table (e.g. [collision])");
 }
 
 TEST_F(ConfigFiles, AFileWithAnErrorChangesNothing)
 {
     Config config;
-    EXPECT_THROW(config.mergeText("[collision]\nbackend = \"fcl\"\n[planner]\nbackend = 1\n", "x.toml"),
-                 VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(
+        config.mergeText("[collision]\nbackend = \"fcl\"\n[planner]\nbackend = 1\n", "x.toml"),
+        VirtualRobot::VirtualRobotException);
     EXPECT_EQ(config.backend("collision"), "pqp");
     EXPECT_TRUE(config.files().empty());
 }
@@ -212,8 +218,9 @@ TEST_F(ConfigFiles, AnUnknownBackendListsTheBackendsFoundForItsKind)
     }
     catch (const VirtualRobot::VirtualRobotException& e)
     {
-        EXPECT_STREQ(e.what(), "site.toml:3: unknown test-greeter backend \"salut\"; backends found for "
-                               "test-greeter: hello, howdy");
+        EXPECT_STREQ(e.what(),
+                     "site.toml:3: unknown test-greeter backend \"salut\"; backends found for "
+                     "test-greeter: hello, howdy");
         EXPECT_EQ(e.file(), "site.toml");
         EXPECT_EQ(e.line(), 3);
     }
@@ -234,8 +241,9 @@ TEST_F(ConfigFiles, AnUnknownKindIsReportedAtItsSection)
     }
     catch (const VirtualRobot::VirtualRobotException& e)
     {
-        EXPECT_STREQ(e.what(), "typo.toml:1: unknown plugin kind [colision]; known kinds: collision, "
-                               "mesh-loader, visualization, ik-solver, planner, grasp-quality");
+        EXPECT_STREQ(e.what(),
+                     "typo.toml:1: unknown plugin kind [colision]; known kinds: collision, "
+                     "mesh-loader, visualization, ik-solver, planner, grasp-quality");
     }
 }
 

@@ -1,13 +1,10 @@
 // The behaviour the interface headers add around plugin code: exception conversion, lifetime of
 // objects a backend hands out, planner parameters and statuses.
+#include <VirtualRobot/VirtualRobotException.h>
+#include <gtest/gtest.h>
 #include <simox/collision/collision_backend.hpp>
 #include <simox/planning/planner.hpp>
 #include <simox/plugin/plugin_registry.hpp>
-
-#include <VirtualRobot/VirtualRobotException.h>
-
-#include <gtest/gtest.h>
-
 #include <stdexcept>
 
 namespace
@@ -22,32 +19,36 @@ class CountingModel final : public simox::collision::CollisionModel
 /// A backend that counts its instances and throws a std::exception from distance().
 class CountingBackend final : public simox::collision::CollisionBackend
 {
-public:
+  public:
     CountingBackend() { ++liveBackends; }
     ~CountingBackend() override { --liveBackends; }
     std::string name() const override { return "counting"; }
 
-protected:
-    std::shared_ptr<const simox::collision::CollisionModel> doCreateModel(const simox::geometry::TriMesh&) const override
+  protected:
+    std::shared_ptr<const simox::collision::CollisionModel>
+    doCreateModel(const simox::geometry::TriMesh&) const override
     {
         return std::make_shared<CountingModel>();
     }
-    simox::collision::CollisionResult doCollide(const simox::collision::CollisionModel&, const Eigen::Isometry3d&,
-                                                const simox::collision::CollisionModel&, const Eigen::Isometry3d&,
-                                                const simox::collision::CollisionRequest&) const override
+    simox::collision::CollisionResult
+    doCollide(const simox::collision::CollisionModel&, const Eigen::Isometry3d&,
+              const simox::collision::CollisionModel&, const Eigen::Isometry3d&,
+              const simox::collision::CollisionRequest&) const override
     {
         return {true, {}};
     }
-    simox::collision::DistanceResult doDistance(const simox::collision::CollisionModel&, const Eigen::Isometry3d&,
-                                                const simox::collision::CollisionModel&, const Eigen::Isometry3d&,
-                                                const simox::collision::DistanceRequest&) const override
+    simox::collision::DistanceResult
+    doDistance(const simox::collision::CollisionModel&, const Eigen::Isometry3d&,
+               const simox::collision::CollisionModel&, const Eigen::Isometry3d&,
+               const simox::collision::DistanceRequest&) const override
     {
         throw std::out_of_range("witness index 7");
     }
 };
 
 constexpr simox::plugin::PluginDescriptor kCounting =
-    simox::plugin::makeDescriptor<simox::collision::CollisionBackend, CountingBackend>("counting", "test");
+    simox::plugin::makeDescriptor<simox::collision::CollisionBackend, CountingBackend>("counting",
+                                                                                       "test");
 
 using simox::planning::PlannerStatus;
 using simox::planning::State;
@@ -55,7 +56,7 @@ using simox::planning::State;
 /// Goes straight to the goal; declares one parameter of each type.
 class StraightPlanner final : public simox::planning::Planner
 {
-public:
+  public:
     StraightPlanner()
     {
         declareParam("step", "segment length", step);
@@ -71,7 +72,7 @@ public:
     std::string label = "none";
     bool throwInSolve = false;
 
-protected:
+  protected:
     simox::planning::PlannerResult doSolve(const State& start, const State& goal, double) override
     {
         if (throwInSolve)
@@ -82,12 +83,14 @@ protected:
 
 std::shared_ptr<const simox::planning::StateSpace> unitSquare()
 {
-    return std::make_shared<simox::planning::StateSpace>(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
+    return std::make_shared<simox::planning::StateSpace>(Eigen::Vector2d(0, 0),
+                                                         Eigen::Vector2d(1, 1));
 }
 
 std::shared_ptr<const simox::planning::StateValidityChecker> leftHalfFree()
 {
-    return std::make_shared<simox::planning::FunctionValidityChecker>([](const State& s) { return s[0] < 0.5; });
+    return std::make_shared<simox::planning::FunctionValidityChecker>([](const State& s)
+                                                                      { return s[0] < 0.5; });
 }
 
 } // namespace
@@ -120,7 +123,8 @@ TEST(CollisionBackendInterface, ConvertsABackendsStdExceptionNamingTheBackend)
     auto model = backend.createModel(simox::geometry::TriMesh{});
     try
     {
-        backend.distance(*model, Eigen::Isometry3d::Identity(), *model, Eigen::Isometry3d::Identity(), {});
+        backend.distance(*model, Eigen::Isometry3d::Identity(), *model,
+                         Eigen::Isometry3d::Identity(), {});
         FAIL() << "expected an exception";
     }
     catch (const VirtualRobot::VirtualRobotException& e)
@@ -133,8 +137,10 @@ TEST(PlannerInterface, SetsDeclaredParametersOfEachTypeAndWidensIntegersToFloats
 {
     StraightPlanner planner;
     planner.setup(unitSquare(), leftHalfFree(),
-                  {{"step", std::int64_t{2}}, {"max_iterations", std::int64_t{500}},
-                   {"shortcut", true}, {"label", std::string("fast")}});
+                  {{"step", std::int64_t{2}},
+                   {"max_iterations", std::int64_t{500}},
+                   {"shortcut", true},
+                   {"label", std::string("fast")}});
     EXPECT_DOUBLE_EQ(planner.step, 2.0);
     EXPECT_EQ(planner.maxIterations, 500);
     EXPECT_TRUE(planner.shortcut);
@@ -154,7 +160,9 @@ TEST(PlannerInterface, RejectsAWrongTypeAndAnUnknownParameterWithClearMessages)
     }
     catch (const VirtualRobot::VirtualRobotException& e)
     {
-        EXPECT_STREQ(e.what(), "planner 'straight' parameter 'max_iterations': expected an integer, got float 0.5");
+        EXPECT_STREQ(
+            e.what(),
+            "planner 'straight' parameter 'max_iterations': expected an integer, got float 0.5");
     }
     try
     {
@@ -163,8 +171,8 @@ TEST(PlannerInterface, RejectsAWrongTypeAndAnUnknownParameterWithClearMessages)
     }
     catch (const VirtualRobot::VirtualRobotException& e)
     {
-        EXPECT_STREQ(e.what(),
-                     "planner 'straight' has no parameter 'sampling_size'; it has: label, max_iterations, shortcut, step");
+        EXPECT_STREQ(e.what(), "planner 'straight' has no parameter 'sampling_size'; it has: "
+                               "label, max_iterations, shortcut, step");
     }
 }
 
@@ -189,9 +197,11 @@ TEST(PlannerInterface, ReportsFailuresAsStatusesNotExceptions)
 
 TEST(StateSpace, MeasuresWeightedDistanceAndInterpolates)
 {
-    simox::planning::StateSpace space(Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 10), Eigen::Vector2d(1, 2));
+    simox::planning::StateSpace space(Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 10),
+                                      Eigen::Vector2d(1, 2));
     EXPECT_DOUBLE_EQ(space.distance(Eigen::Vector2d(0, 0), Eigen::Vector2d(3, 2)), 5.0);
-    EXPECT_TRUE(space.interpolate(Eigen::Vector2d(0, 0), Eigen::Vector2d(4, 8), 0.25).isApprox(Eigen::Vector2d(1, 2)));
+    EXPECT_TRUE(space.interpolate(Eigen::Vector2d(0, 0), Eigen::Vector2d(4, 8), 0.25)
+                    .isApprox(Eigen::Vector2d(1, 2)));
     EXPECT_FALSE(space.satisfiesBounds(Eigen::Vector2d(11, 0)));
     EXPECT_THROW(simox::planning::StateSpace(Eigen::Vector2d(0, 0), Eigen::Vector3d(1, 1, 1)),
                  VirtualRobot::VirtualRobotException);

@@ -1,17 +1,13 @@
 #include "greeter.hpp"
 
+#include <VirtualRobot/VirtualRobotException.h>
+#include <algorithm>
+#include <dlfcn.h>
+#include <filesystem>
+#include <gtest/gtest.h>
 #include <simox/plugin/config.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_registry.hpp>
-
-#include <VirtualRobot/VirtualRobotException.h>
-
-#include <gtest/gtest.h>
-
-#include <dlfcn.h>
-
-#include <algorithm>
-#include <filesystem>
 #include <stdexcept>
 
 using simox::plugin::PluginInfo;
@@ -50,7 +46,7 @@ bool isLoaded(const std::string& file)
 
 class BuiltinGreeter final : public Greeter
 {
-public:
+  public:
     std::string greet(const std::string& who) const override { return "built-in hi, " + who; }
 };
 
@@ -63,7 +59,7 @@ constexpr simox::plugin::PluginDescriptor kBuiltinHello =
 
 class PluginRegistryWithFixtures : public ::testing::Test
 {
-protected:
+  protected:
     void SetUp() override { registry.loadDirectory(kFixtures); }
     PluginRegistry registry;
 };
@@ -76,14 +72,16 @@ TEST_F(PluginRegistryWithFixtures, LoadsTheGoodPluginAndKeepsItUsableDespiteTheB
     EXPECT_EQ(hello.kind, "test-greeter");
     EXPECT_EQ(hello.description, "Greets (the plugin that works)");
     EXPECT_EQ(hello.coreVersion, SIMOX_VERSION_STRING);
-    EXPECT_EQ(registry.create<Greeter>("hello")->greet("Ada"), "hello from the plugin library, Ada");
+    EXPECT_EQ(registry.create<Greeter>("hello")->greet("Ada"),
+              "hello from the plugin library, Ada");
 }
 
 TEST_F(PluginRegistryWithFixtures, RefusesAWrongPluginAbi)
 {
     const PluginInfo info = recordFor(registry.plugins(), fixture("wrong_abi.so"));
     EXPECT_EQ(info.status, PluginStatus::Refused);
-    EXPECT_NE(info.reason.find("ABI mismatch: the plugin has plugin ABI version 1001, this Simox expects 1"),
+    EXPECT_NE(info.reason.find(
+                  "ABI mismatch: the plugin has plugin ABI version 1001, this Simox expects 1"),
               std::string::npos)
         << info.reason;
     EXPECT_TRUE(info.name.empty()) << "nothing past abiVersion may be trusted";
@@ -117,7 +115,8 @@ TEST_F(PluginRegistryWithFixtures, RefusesALibraryTheLoaderRejectsWithTheLoaders
     const PluginInfo info = recordFor(registry.plugins(), fixture("undefined_symbol.so"));
     EXPECT_EQ(info.status, PluginStatus::Refused);
     EXPECT_NE(info.reason.find("not a loadable library"), std::string::npos) << info.reason;
-    EXPECT_NE(info.reason.find("simox_test_symbol_nobody_defines"), std::string::npos) << info.reason;
+    EXPECT_NE(info.reason.find("simox_test_symbol_nobody_defines"), std::string::npos)
+        << info.reason;
 }
 
 TEST_F(PluginRegistryWithFixtures, RefusesTheSecondPluginOfATakenNameAndKeepsTheFirst)
@@ -126,7 +125,8 @@ TEST_F(PluginRegistryWithFixtures, RefusesTheSecondPluginOfATakenNameAndKeepsThe
     EXPECT_EQ(second.status, PluginStatus::Refused);
     EXPECT_NE(second.reason.find("duplicate name"), std::string::npos) << second.reason;
     EXPECT_NE(second.reason.find(fixture("greeter_hello.so")), std::string::npos) << second.reason;
-    EXPECT_EQ(registry.names("test-greeter"), (std::vector<std::string>{"hello", "unlicensed", "odd"}));
+    EXPECT_EQ(registry.names("test-greeter"),
+              (std::vector<std::string>{"hello", "unlicensed", "odd"}));
     EXPECT_EQ(registry.create<Greeter>("hello")->greet("x"), "hello from the plugin library, x");
 }
 
@@ -141,7 +141,8 @@ TEST_F(PluginRegistryWithFixtures, ConvertsAThrowingFactoryIntoARefusalNamingFil
     {
         const std::string message = e.what();
         EXPECT_NE(message.find(fixture("throwing_factory.so")), std::string::npos) << message;
-        EXPECT_NE(message.find("factory failed: licence server unreachable"), std::string::npos) << message;
+        EXPECT_NE(message.find("factory failed: licence server unreachable"), std::string::npos)
+            << message;
     }
     const PluginInfo info = recordFor(registry.plugins(), fixture("throwing_factory.so"));
     EXPECT_EQ(info.status, PluginStatus::Refused);
@@ -166,7 +167,8 @@ TEST_F(PluginRegistryWithFixtures, NamesTheAvailablePluginsWhenAskedForAnUnknown
     }
     catch (const VirtualRobot::VirtualRobotException& e)
     {
-        EXPECT_STREQ(e.what(), "no test-greeter plugin named 'salut'; available: hello, unlicensed, odd");
+        EXPECT_STREQ(e.what(),
+                     "no test-greeter plugin named 'salut'; available: hello, unlicensed, odd");
     }
 }
 
@@ -215,7 +217,8 @@ TEST(PluginRegistryBuiltins, BuiltinsAreCreatedLikePluginsAndTakeTheirNameFirst)
     EXPECT_EQ(registry.create<Greeter>("hello")->greet("Bo"), "built-in hi, Bo");
     const PluginInfo library = recordFor(registry.plugins(), fixture("greeter_hello.so"));
     EXPECT_EQ(library.status, PluginStatus::Refused);
-    EXPECT_NE(library.reason.find("already registered from the built-in implementations"), std::string::npos)
+    EXPECT_NE(library.reason.find("already registered from the built-in implementations"),
+              std::string::npos)
         << library.reason;
     EXPECT_TRUE(registry.plugins().front().builtIn());
 }
@@ -249,7 +252,8 @@ TEST(PluginSearchPaths, EnvironmentFirstThenConfigThenBuildTreeWithoutDuplicates
     EXPECT_EQ(paths[2].origin, "/etc/simox/test.toml:1");
     // This test links the build tree's core, so the build tree's plugins come last.
     EXPECT_EQ(paths[3].origin, "build tree");
-    EXPECT_EQ(paths[3].directory, std::filesystem::weakly_canonical(SIMOX_BINARY_DIR "/lib/simox/plugins"));
+    EXPECT_EQ(paths[3].directory,
+              std::filesystem::weakly_canonical(SIMOX_BINARY_DIR "/lib/simox/plugins"));
 }
 
 TEST(PluginDiscovery, FindsPluginsInTheConfigsPluginPaths)

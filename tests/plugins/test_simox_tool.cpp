@@ -1,10 +1,9 @@
 // The `simox plugins` and `simox config` commands, run as a user runs them.
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -32,11 +31,14 @@ const std::filesystem::path kScratch = std::filesystem::temp_directory_path() / 
 ToolRun simox(const std::string& arguments)
 {
     std::filesystem::create_directories(kScratch / "xdg");
-    const std::string command = "cd " + kScratch.string() + " && env -u SIMOX_CONFIG SIMOX_PLUGIN_PATH=" +
-                                SIMOX_TEST_PLUGIN_DIR + " XDG_CONFIG_HOME=" + (kScratch / "xdg").string() +
-                                " " + SIMOX_TOOL + " " + arguments + " > out.txt 2> err.txt";
+    const std::string command =
+        "cd " + kScratch.string() +
+        " && env -u SIMOX_CONFIG SIMOX_PLUGIN_PATH=" + SIMOX_TEST_PLUGIN_DIR +
+        " XDG_CONFIG_HOME=" + (kScratch / "xdg").string() + " " + SIMOX_TOOL + " " + arguments +
+        " > out.txt 2> err.txt";
     const int raw = std::system(command.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(kScratch / "out.txt"), slurp(kScratch / "err.txt")};
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(kScratch / "out.txt"),
+            slurp(kScratch / "err.txt")};
 }
 
 std::filesystem::path writeConfig(const std::string& name, const std::string& text)
@@ -104,8 +106,9 @@ TEST(SimoxTool, AnUnknownBackendIsReportedAtItsLineWithTheBackendsFound)
     const auto config = writeConfig("typo.toml", "\n[test-greeter]\nbackend = \"helo\"\n");
     const ToolRun run = simox("config --config " + config.string());
     EXPECT_EQ(run.status, 2);
-    EXPECT_EQ(run.err, config.string() + ":3: unknown test-greeter backend \"helo\"; backends found for "
-                                          "test-greeter: hello, unlicensed, odd\n");
+    EXPECT_EQ(run.err, config.string() +
+                           ":3: unknown test-greeter backend \"helo\"; backends found for "
+                           "test-greeter: hello, unlicensed, odd\n");
 }
 
 TEST(SimoxTool, ConfigJsonGivesEachValueAndItsOrigin)
@@ -133,5 +136,6 @@ TEST(SimoxTool, AMissingConfigFileIsAnError)
 {
     const ToolRun run = simox("plugins --config /nonexistent/simox.toml");
     EXPECT_EQ(run.status, 2);
-    EXPECT_EQ(run.err, "simox: --config names /nonexistent/simox.toml, which is not a readable file\n");
+    EXPECT_EQ(run.err,
+              "simox: --config names /nonexistent/simox.toml, which is not a readable file\n");
 }

@@ -1,13 +1,12 @@
-// simox config [--json] [--config FILE]: the effective configuration and where each value came from.
+// simox config [--json] [--config FILE]: the effective configuration and where each value came
+// from.
 #include "command_line.hpp"
 #include "commands.hpp"
 
-#include <simox/plugin/plugin_discovery.hpp>
-
-#include <nlohmann/json.hpp>
-
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <simox/plugin/plugin_discovery.hpp>
 
 namespace simox::tool
 {
@@ -80,8 +79,9 @@ int runConfig(int argc, char** argv)
         std::cout << "  " << file << '\n';
     std::cout << "\nvalues:\n";
     for (const auto& [key, entry] : config.entries())
-        std::cout << "  " << std::left << std::setw(36) << (key + " = " + plugin::optionToString(entry.value))
-                  << "  # " << entry.origin.toString() << '\n';
+        std::cout << "  " << std::left << std::setw(36)
+                  << (key + " = " + plugin::optionToString(entry.value)) << "  # "
+                  << entry.origin.toString() << '\n';
     std::cout << "\nplugin_paths:\n";
     if (config.pluginPaths().empty())
         std::cout << "  (none)\n";

@@ -3,15 +3,12 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 
-#include <simox/plugin/plugin_discovery.hpp>
-
 #include <VirtualRobot/VirtualRobotException.h>
-
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <simox/plugin/plugin_discovery.hpp>
 
 namespace simox::tool
 {
@@ -62,12 +59,14 @@ nlohmann::json toJson(const std::vector<plugin::PluginSearchPath>& paths,
     }
     result["search_paths"] = nlohmann::json::array();
     for (const plugin::PluginSearchPath& path : paths)
-        result["search_paths"].push_back({{"directory", path.directory.string()}, {"origin", path.origin}});
+        result["search_paths"].push_back(
+            {{"directory", path.directory.string()}, {"origin", path.origin}});
     return result;
 }
 
-void printText(const std::vector<plugin::PluginSearchPath>& paths, const plugin::PluginRegistry& registry,
-               const plugin::Config& config, std::ostream& out)
+void printText(const std::vector<plugin::PluginSearchPath>& paths,
+               const plugin::PluginRegistry& registry, const plugin::Config& config,
+               std::ostream& out)
 {
     out << "search path:\n";
     for (const plugin::PluginSearchPath& path : paths)
@@ -78,10 +77,10 @@ void printText(const std::vector<plugin::PluginSearchPath>& paths, const plugin:
         out << "  (none)\n";
     for (const plugin::PluginInfo& info : plugins)
     {
-        out << "  " << std::left << std::setw(8) << plugin::toString(info.status) << ' ' << std::setw(14)
-            << (info.kind.empty() ? "?" : info.kind) << ' ' << std::setw(14)
-            << (info.name.empty() ? "?" : info.name) << ' ' << (info.builtIn() ? "(built-in)" : info.file)
-            << '\n';
+        out << "  " << std::left << std::setw(8) << plugin::toString(info.status) << ' '
+            << std::setw(14) << (info.kind.empty() ? "?" : info.kind) << ' ' << std::setw(14)
+            << (info.name.empty() ? "?" : info.name) << ' '
+            << (info.builtIn() ? "(built-in)" : info.file) << '\n';
         if (!info.loaded())
             out << "           reason: " << info.reason << '\n';
         else if (!info.description.empty())

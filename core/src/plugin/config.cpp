@@ -1,14 +1,11 @@
-#include <simox/plugin/config.hpp>
-#include <simox/plugin/plugin_registry.hpp>
-
 #include <VirtualRobot/VirtualRobotException.h>
-
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <simox/plugin/config.hpp>
+#include <simox/plugin/plugin_registry.hpp>
 #include <sstream>
+#include <toml++/toml.h>
 
 namespace simox::plugin
 {
@@ -20,26 +17,26 @@ const char* typeName(const toml::node& node)
 {
     switch (node.type())
     {
-        case toml::node_type::table:
-            return "table";
-        case toml::node_type::array:
-            return "array";
-        case toml::node_type::string:
-            return "string";
-        case toml::node_type::integer:
-            return "integer";
-        case toml::node_type::floating_point:
-            return "float";
-        case toml::node_type::boolean:
-            return "boolean";
-        case toml::node_type::date:
-            return "date";
-        case toml::node_type::time:
-            return "time";
-        case toml::node_type::date_time:
-            return "date-time";
-        default:
-            return "nothing";
+    case toml::node_type::table:
+        return "table";
+    case toml::node_type::array:
+        return "array";
+    case toml::node_type::string:
+        return "string";
+    case toml::node_type::integer:
+        return "integer";
+    case toml::node_type::floating_point:
+        return "float";
+    case toml::node_type::boolean:
+        return "boolean";
+    case toml::node_type::date:
+        return "date";
+    case toml::node_type::time:
+        return "time";
+    case toml::node_type::date_time:
+        return "date-time";
+    default:
+        return "nothing";
     }
 }
 
@@ -93,8 +90,8 @@ Config::Config()
 
 const std::vector<std::string>& Config::standardKinds()
 {
-    static const std::vector<std::string> kinds{"collision",  "mesh-loader", "visualization",
-                                                "ik-solver",  "planner",     "grasp-quality"};
+    static const std::vector<std::string> kinds{"collision", "mesh-loader", "visualization",
+                                                "ik-solver", "planner",     "grasp-quality"};
     return kinds;
 }
 
@@ -135,13 +132,14 @@ void Config::mergeText(const std::string& text, const std::string& sourceName)
         {
             const toml::array* paths = node.as_array();
             if (paths == nullptr)
-                fail(origin, "plugin_paths: expected an array of strings, got " + std::string(typeName(node)));
+                fail(origin, "plugin_paths: expected an array of strings, got " +
+                                 std::string(typeName(node)));
             for (const toml::node& item : *paths)
             {
                 const auto* path = item.as_string();
                 if (path == nullptr)
-                    fail(originOf(item, sourceName), "plugin_paths: expected a string, got " +
-                                                         std::string(typeName(item)));
+                    fail(originOf(item, sourceName),
+                         "plugin_paths: expected a string, got " + std::string(typeName(item)));
                 std::filesystem::path directory(path->get());
                 if (directory.is_relative())
                     directory = baseDirectory / directory;
@@ -198,11 +196,13 @@ std::string Config::backend(const std::string& kind) const
     return entry != nullptr ? std::get<std::string>(entry->value) : std::string();
 }
 
-std::map<std::string, OptionValue> Config::options(const std::string& kind, const std::string& backend) const
+std::map<std::string, OptionValue> Config::options(const std::string& kind,
+                                                   const std::string& backend) const
 {
     const std::string prefix = kind + "." + backend + ".";
     std::map<std::string, OptionValue> result;
-    for (auto it = entries_.lower_bound(prefix); it != entries_.end() && it->first.rfind(prefix, 0) == 0; ++it)
+    for (auto it = entries_.lower_bound(prefix);
+         it != entries_.end() && it->first.rfind(prefix, 0) == 0; ++it)
         result[it->first.substr(prefix.size())] = it->second.value;
     return result;
 }
@@ -217,7 +217,8 @@ void Config::validate(const PluginRegistry& registry) const
 {
     std::vector<std::string> knownKinds = standardKinds();
     for (const PluginInfo& info : registry.plugins())
-        if (info.loaded() && std::find(knownKinds.begin(), knownKinds.end(), info.kind) == knownKinds.end())
+        if (info.loaded() &&
+            std::find(knownKinds.begin(), knownKinds.end(), info.kind) == knownKinds.end())
             knownKinds.push_back(info.kind);
 
     for (const auto& [kind, origin] : kindSections_)
@@ -235,7 +236,8 @@ void Config::validate(const PluginRegistry& registry) const
         if (registry.contains(kind, backend))
             continue;
         std::string message = "unknown " + kind + " backend \"" + backend +
-                              "\"; backends found for " + kind + ": " + joined(registry.names(kind));
+                              "\"; backends found for " + kind + ": " +
+                              joined(registry.names(kind));
         for (const PluginInfo& info : registry.plugins())
             if (!info.loaded() && info.kind == kind && info.name == backend)
                 message += "; " + info.file + " provides it but was refused: " + info.reason;

@@ -1,9 +1,7 @@
-#include <simox/plugin/plugin_discovery.hpp>
-
-#include <boost/dll/runtime_symbol_info.hpp>
-
 #include <algorithm>
+#include <boost/dll/runtime_symbol_info.hpp>
 #include <cstdlib>
+#include <simox/plugin/plugin_discovery.hpp>
 #include <sstream>
 
 namespace simox::plugin
@@ -31,7 +29,8 @@ std::filesystem::path coreLibraryDirectory()
 
 } // namespace
 
-std::vector<PluginSearchPath> pluginSearchPaths(const Config& config, const std::string& environmentPluginPath)
+std::vector<PluginSearchPath> pluginSearchPaths(const Config& config,
+                                                const std::string& environmentPluginPath)
 {
     std::vector<PluginSearchPath> paths;
     auto add = [&paths](const std::filesystem::path& directory, const std::string& origin)

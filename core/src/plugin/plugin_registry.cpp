@@ -1,17 +1,13 @@
-#include <simox/core/version.hpp>
-#include <simox/plugin/plugin_registry.hpp>
-
 #include <VirtualRobot/VirtualRobotException.h>
-
-#include <boost/dll/shared_library.hpp>
-#include <boost/system/system_error.hpp>
-
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <array>
+#include <boost/dll/shared_library.hpp>
+#include <boost/system/system_error.hpp>
+#include <dlfcn.h>
 #include <fstream>
 #include <mutex>
+#include <simox/core/version.hpp>
+#include <simox/plugin/plugin_registry.hpp>
 
 namespace simox::plugin
 {
@@ -77,11 +73,11 @@ struct PluginRegistry::Impl
             if (const Entry* first = findLoaded(entry.info.kind, entry.info.name))
             {
                 entry.info.status = PluginStatus::Refused;
-                entry.info.reason = "duplicate name: a " + entry.info.kind + " plugin named '" +
-                                    entry.info.name + "' was already registered from " +
-                                    (first->info.builtIn() ? "the built-in implementations"
-                                                           : first->info.file) +
-                                    "; the first one found is used";
+                entry.info.reason =
+                    "duplicate name: a " + entry.info.kind + " plugin named '" + entry.info.name +
+                    "' was already registered from " +
+                    (first->info.builtIn() ? "the built-in implementations" : first->info.file) +
+                    "; the first one found is used";
                 entry.library.reset();
                 entry.descriptor = nullptr;
             }
@@ -145,7 +141,8 @@ PluginInfo PluginRegistry::loadLibrary(const std::filesystem::path& file)
     try
     {
         entry.library = std::make_shared<boost::dll::shared_library>(
-            canonical.string(), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+            canonical.string(),
+            boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
     }
     catch (const boost::system::system_error&)
     {
@@ -153,19 +150,22 @@ PluginInfo PluginRegistry::loadLibrary(const std::filesystem::path& file)
     }
     if (!entry.library->has(kDescriptorSymbol))
         return refuse(std::string("missing descriptor: the library exports no symbol '") +
-                      kDescriptorSymbol + "' (not a Simox plugin, or SIMOX_PLUGIN(...) was not used)");
+                      kDescriptorSymbol +
+                      "' (not a Simox plugin, or SIMOX_PLUGIN(...) was not used)");
 
     const auto& descriptor = entry.library->get<const PluginDescriptor>(kDescriptorSymbol);
     // Only abiVersion may be read before it is checked: the rest of the layout depends on it.
     if (descriptor.abiVersion != kPluginAbiVersion)
         return refuse("ABI mismatch: the plugin has plugin ABI version " +
                       std::to_string(descriptor.abiVersion) + ", this Simox expects " +
-                      std::to_string(kPluginAbiVersion) + "; rebuild the plugin against this Simox");
+                      std::to_string(kPluginAbiVersion) +
+                      "; rebuild the plugin against this Simox");
     entry.info.coreVersion = versionString(descriptor.coreVersionMajor, descriptor.coreVersionMinor,
                                            descriptor.coreVersionPatch);
     if (descriptor.coreVersionMajor != SIMOX_VERSION_MAJOR)
-        return refuse("ABI mismatch: the plugin was built against Simox core " + entry.info.coreVersion +
-                      ", this is " + SIMOX_VERSION_STRING + "; major versions must match");
+        return refuse("ABI mismatch: the plugin was built against Simox core " +
+                      entry.info.coreVersion + ", this is " + SIMOX_VERSION_STRING +
+                      "; major versions must match");
     if (descriptor.kind == nullptr || descriptor.name == nullptr || descriptor.create == nullptr ||
         descriptor.destroy == nullptr || descriptor.name[0] == '\0' || descriptor.kind[0] == '\0')
         return refuse("incomplete descriptor: kind, name, create and destroy must all be set");
@@ -216,7 +216,8 @@ bool PluginRegistry::contains(const std::string& kind, const std::string& name) 
     return impl_->findLoaded(kind, name) != nullptr;
 }
 
-PluginRegistry::Instance PluginRegistry::createInstance(const std::string& kind, const std::string& name)
+PluginRegistry::Instance PluginRegistry::createInstance(const std::string& kind,
+                                                        const std::string& name)
 {
     std::unique_lock lock(impl_->mutex);
     const Impl::Entry* found = impl_->findLoaded(kind, name);

@@ -4,12 +4,10 @@
 // faster backends.
 #include "triangle_queries.hpp"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <simox/collision/collision_backend.hpp>
 #include <simox/plugin/plugin_descriptor.hpp>
-
-#include <Eigen/Geometry>
-
-#include <algorithm>
 #include <vector>
 
 namespace
@@ -41,7 +39,7 @@ Sphere boundingSphere(const std::vector<Eigen::Vector3d>& points)
 
 class SphereCulledModel final : public CollisionModel
 {
-public:
+  public:
     explicit SphereCulledModel(const simox::geometry::TriMesh& mesh)
     {
         for (const auto& indices : mesh.triangles)
@@ -55,7 +53,8 @@ public:
         std::vector<Eigen::Vector3d> points;
         for (const auto& vertex : mesh.vertices)
             points.push_back(vertex.cast<double>());
-        meshSphere = points.empty() ? Sphere{Eigen::Vector3d::Zero(), -1.0} : boundingSphere(points);
+        meshSphere =
+            points.empty() ? Sphere{Eigen::Vector3d::Zero(), -1.0} : boundingSphere(points);
     }
 
     /// The triangles and their spheres moved to `pose`.
@@ -66,7 +65,8 @@ public:
         outSpheres.clear();
         for (std::size_t i = 0; i < triangles.size(); ++i)
         {
-            outTriangles.push_back({pose * triangles[i][0], pose * triangles[i][1], pose * triangles[i][2]});
+            outTriangles.push_back(
+                {pose * triangles[i][0], pose * triangles[i][1], pose * triangles[i][2]});
             outSpheres.push_back({pose * triangleSpheres[i].center, triangleSpheres[i].radius});
         }
     }
@@ -92,17 +92,19 @@ double gap(const Sphere& a, const Sphere& b)
 
 class SphereCulledBackend final : public CollisionBackend
 {
-public:
+  public:
     std::string name() const override { return "spheres"; }
 
-protected:
-    std::shared_ptr<const CollisionModel> doCreateModel(const simox::geometry::TriMesh& mesh) const override
+  protected:
+    std::shared_ptr<const CollisionModel>
+    doCreateModel(const simox::geometry::TriMesh& mesh) const override
     {
         return std::make_shared<SphereCulledModel>(mesh);
     }
 
-    CollisionResult doCollide(const CollisionModel& a, const Eigen::Isometry3d& poseA, const CollisionModel& b,
-                              const Eigen::Isometry3d& poseB, const CollisionRequest& request) const override
+    CollisionResult doCollide(const CollisionModel& a, const Eigen::Isometry3d& poseA,
+                              const CollisionModel& b, const Eigen::Isometry3d& poseB,
+                              const CollisionRequest& request) const override
     {
         CollisionResult result;
         const SphereCulledModel& modelA = own(a);
@@ -121,13 +123,16 @@ protected:
             for (std::size_t j = 0; j < trianglesB.size(); ++j)
             {
                 Eigen::Vector3d point;
-                if (gap(spheresA[i], spheresB[j]) > 0 || !spheres_example::trianglesIntersect(trianglesA[i], trianglesB[j], point))
+                if (gap(spheresA[i], spheresB[j]) > 0 ||
+                    !spheres_example::trianglesIntersect(trianglesA[i], trianglesB[j], point))
                     continue;
                 result.collision = true;
                 if (request.computeContacts)
                 {
                     // The face normal of A's triangle, turned towards B; depth is not computed.
-                    Eigen::Vector3d normal = (trianglesA[i][1] - trianglesA[i][0]).cross(trianglesA[i][2] - trianglesA[i][0]).normalized();
+                    Eigen::Vector3d normal = (trianglesA[i][1] - trianglesA[i][0])
+                                                 .cross(trianglesA[i][2] - trianglesA[i][0])
+                                                 .normalized();
                     if (normal.dot(centerB - point) < 0)
                         normal = -normal;
                     result.contacts.push_back({point, normal, 0.0});
@@ -138,8 +143,9 @@ protected:
         return result;
     }
 
-    DistanceResult doDistance(const CollisionModel& a, const Eigen::Isometry3d& poseA, const CollisionModel& b,
-                              const Eigen::Isometry3d& poseB, const DistanceRequest& request) const override
+    DistanceResult doDistance(const CollisionModel& a, const Eigen::Isometry3d& poseA,
+                              const CollisionModel& b, const Eigen::Isometry3d& poseB,
+                              const DistanceRequest& request) const override
     {
         DistanceResult result;
         const SphereCulledModel& modelA = own(a);
@@ -154,7 +160,8 @@ protected:
             {
                 if (gap(spheresA[i], spheresB[j]) >= best)
                     continue;
-                const auto closest = spheres_example::triangleDistance(trianglesA[i], trianglesB[j]);
+                const auto closest =
+                    spheres_example::triangleDistance(trianglesA[i], trianglesB[j]);
                 if (closest.distance < best)
                 {
                     best = closest.distance;

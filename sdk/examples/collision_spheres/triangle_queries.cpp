@@ -1,7 +1,6 @@
 #include "triangle_queries.hpp"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <limits>
 
@@ -33,7 +32,8 @@ ClosestPoints featureDistance(const Triangle& a, const Triangle& b)
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
         {
-            const ClosestPoints edges = closestPointsOfSegments(a[i], a[(i + 1) % 3], b[j], b[(j + 1) % 3]);
+            const ClosestPoints edges =
+                closestPointsOfSegments(a[i], a[(i + 1) % 3], b[j], b[(j + 1) % 3]);
             if (edges.distance < best.distance)
                 best = edges;
         }

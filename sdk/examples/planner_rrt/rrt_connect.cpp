@@ -1,12 +1,11 @@
 // RRT-Connect (Kuffner and LaValle, 2000): two trees, one from the start and one from the goal,
 // grown towards random samples and towards each other until they meet.
-#include <simox/planning/planner.hpp>
-#include <simox/plugin/plugin_descriptor.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <simox/planning/planner.hpp>
+#include <simox/plugin/plugin_descriptor.hpp>
 #include <vector>
 
 namespace
@@ -18,18 +17,20 @@ using simox::planning::State;
 
 class RrtConnect final : public simox::planning::Planner
 {
-public:
+  public:
     RrtConnect()
     {
-        declareParam("step_size", "longest edge added in one extension (space distance units)", stepSize_);
+        declareParam("step_size", "longest edge added in one extension (space distance units)",
+                     stepSize_);
         declareParam("resolution", "distance between states checked along an edge", resolution_);
-        declareParam("max_iterations", "give up after this many samples (0: only the time limit)", maxIterations_);
+        declareParam("max_iterations", "give up after this many samples (0: only the time limit)",
+                     maxIterations_);
         declareParam("seed", "seed of the random sampler, for repeatable runs", seed_);
     }
 
     std::string name() const override { return "rrt-connect"; }
 
-protected:
+  protected:
     PlannerResult doSolve(const State& start, const State& goal, double timeLimitSeconds) override
     {
         using Clock = std::chrono::steady_clock;
@@ -48,17 +49,21 @@ protected:
         for (long iteration = 0; maxIterations_ <= 0 || iteration < maxIterations_; ++iteration)
         {
             if (Clock::now() > deadline)
-                return {{PlannerStatus::Code::Timeout, std::to_string(iteration) + " iterations"}, {}};
+                return {{PlannerStatus::Code::Timeout, std::to_string(iteration) + " iterations"},
+                        {}};
             const State sample = space().sampleUniform(generator);
             const int added = extend(*growing, sample);
             if (added >= 0)
             {
-                const int met = connect(*other, growing->nodes[static_cast<std::size_t>(added)].state);
+                const int met =
+                    connect(*other, growing->nodes[static_cast<std::size_t>(added)].state);
                 if (met >= 0)
                 {
-                    // `added` is in the growing tree, `met` in the other; the path runs start tree first.
+                    // `added` is in the growing tree, `met` in the other; the path runs start tree
+                    // first.
                     const bool growingIsStart = growing == &fromStart;
-                    return {{PlannerStatus::Code::ExactSolution, std::to_string(iteration + 1) + " iterations"},
+                    return {{PlannerStatus::Code::ExactSolution,
+                             std::to_string(iteration + 1) + " iterations"},
                             joinPaths(fromStart, growingIsStart ? added : met, fromGoal,
                                       growingIsStart ? met : added)};
                 }
@@ -68,7 +73,7 @@ protected:
         return {{PlannerStatus::Code::Timeout, "iteration limit reached"}, {}};
     }
 
-private:
+  private:
     struct Node
     {
         State state;
@@ -111,7 +116,9 @@ private:
         const int near = nearest(tree, target);
         const State& from = tree.nodes[static_cast<std::size_t>(near)].state;
         const double distance = space().distance(from, target);
-        const State to = distance <= stepSize_ ? target : space().interpolate(from, target, stepSize_ / distance);
+        const State to = distance <= stepSize_
+                             ? target
+                             : space().interpolate(from, target, stepSize_ / distance);
         if (!motionValid(from, to))
             return -1;
         tree.nodes.push_back({to, near});
@@ -131,7 +138,8 @@ private:
         }
     }
 
-    static std::vector<State> joinPaths(const Tree& startTree, int startNode, const Tree& goalTree, int goalNode)
+    static std::vector<State> joinPaths(const Tree& startTree, int startNode, const Tree& goalTree,
+                                        int goalNode)
     {
         std::vector<State> path;
         for (int i = startNode; i >= 0; i = startTree.nodes[static_cast<std::size_t>(i)].parent)
@@ -152,4 +160,5 @@ private:
 
 } // namespace
 
-SIMOX_PLUGIN(simox::planning::Planner, RrtConnect, "rrt-connect", "RRT-Connect (SDK example): two trees that meet");
+SIMOX_PLUGIN(simox::planning::Planner, RrtConnect, "rrt-connect",
+             "RRT-Connect (SDK example): two trees that meet");

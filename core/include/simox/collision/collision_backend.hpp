@@ -1,13 +1,11 @@
 #pragma once
 
-#include <simox/geometry/tri_mesh.hpp>
-#include <simox/plugin/guarded_call.hpp>
-
 #include <Eigen/Geometry>
-
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <simox/geometry/tri_mesh.hpp>
+#include <simox/plugin/guarded_call.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,7 +17,7 @@ namespace simox::collision
 /// Only the backend that made it can use it.
 class CollisionModel
 {
-public:
+  public:
     virtual ~CollisionModel() = default;
 };
 
@@ -68,7 +66,7 @@ struct DistanceResult
 /// must be safe to call from several threads at once.
 class CollisionBackend : public std::enable_shared_from_this<CollisionBackend>
 {
-public:
+  public:
     static constexpr const char* kPluginKind = "collision";
 
     virtual ~CollisionBackend() = default;
@@ -107,8 +105,9 @@ public:
         return guarded([&] { return doDistance(a, poseA, b, poseB, request); });
     }
 
-protected:
-    virtual std::shared_ptr<const CollisionModel> doCreateModel(const geometry::TriMesh& mesh) const = 0;
+  protected:
+    virtual std::shared_ptr<const CollisionModel>
+    doCreateModel(const geometry::TriMesh& mesh) const = 0;
     virtual CollisionResult doCollide(const CollisionModel& a, const Eigen::Isometry3d& poseA,
                                       const CollisionModel& b, const Eigen::Isometry3d& poseB,
                                       const CollisionRequest& request) const = 0;
@@ -116,9 +115,8 @@ protected:
                                       const CollisionModel& b, const Eigen::Isometry3d& poseB,
                                       const DistanceRequest& request) const = 0;
 
-private:
-    template <class Call>
-    auto guarded(Call&& call) const -> decltype(call())
+  private:
+    template <class Call> auto guarded(Call&& call) const -> decltype(call())
     {
         return plugin::guardedCall(kPluginKind, name(), std::forward<Call>(call));
     }

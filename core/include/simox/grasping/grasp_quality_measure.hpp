@@ -1,9 +1,7 @@
 #pragma once
 
-#include <simox/plugin/guarded_call.hpp>
-
 #include <Eigen/Core>
-
+#include <simox/plugin/guarded_call.hpp>
 #include <string>
 #include <vector>
 
@@ -37,7 +35,7 @@ struct GraspQualityResult
 /// Plugin kind "grasp-quality": rates a set of contacts.
 class GraspQualityMeasure
 {
-public:
+  public:
     static constexpr const char* kPluginKind = "grasp-quality";
 
     virtual ~GraspQualityMeasure() = default;
@@ -49,7 +47,7 @@ public:
         return plugin::guardedCall(kPluginKind, name(), [&] { return doEvaluate(input); });
     }
 
-protected:
+  protected:
     virtual GraspQualityResult doEvaluate(const GraspQualityInput& input) const = 0;
 };
 

@@ -1,12 +1,10 @@
 #pragma once
 
-#include <simox/plugin/guarded_call.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <cstddef>
 #include <functional>
+#include <simox/plugin/guarded_call.hpp>
 #include <string>
 
 namespace simox::ik
@@ -25,8 +23,8 @@ struct IkProblem
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
     /// Where to start; empty means the middle of the limits.
     Eigen::VectorXd seed;
-    double positionTolerance = 1.0;      // mm
-    double orientationTolerance = 0.01;  // rad
+    double positionTolerance = 1.0;     // mm
+    double orientationTolerance = 0.01; // rad
     int maxIterations = 200;
 };
 
@@ -34,8 +32,8 @@ struct IkResult
 {
     bool success = false;
     Eigen::VectorXd q;
-    double positionError = 0.0;     // mm
-    double orientationError = 0.0;  // rad
+    double positionError = 0.0;    // mm
+    double orientationError = 0.0; // rad
     int iterations = 0;
     /// Why the solver stopped, for humans.
     std::string message;
@@ -45,7 +43,7 @@ struct IkResult
 /// threads.
 class IkSolverPlugin
 {
-public:
+  public:
     static constexpr const char* kPluginKind = "ik-solver";
 
     virtual ~IkSolverPlugin() = default;
@@ -57,7 +55,7 @@ public:
         return plugin::guardedCall(kPluginKind, name(), [&] { return doSolve(problem); });
     }
 
-protected:
+  protected:
     virtual IkResult doSolve(const IkProblem& problem) const = 0;
 };
 

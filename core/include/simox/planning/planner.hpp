@@ -1,18 +1,16 @@
 #pragma once
 
-#include <simox/planning/planner_status.hpp>
-#include <simox/planning/state_space.hpp>
-#include <simox/planning/state_validity_checker.hpp>
-#include <simox/plugin/guarded_call.hpp>
-#include <simox/plugin/option_value.hpp>
-
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <cstdint>
 #include <exception>
 #include <functional>
 #include <map>
 #include <memory>
+#include <simox/planning/planner_status.hpp>
+#include <simox/planning/state_space.hpp>
+#include <simox/planning/state_validity_checker.hpp>
+#include <simox/plugin/guarded_call.hpp>
+#include <simox/plugin/option_value.hpp>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -36,7 +34,7 @@ struct PlannerResult
 /// GUIs and `simox config` can set and list them. One planner object serves one thread.
 class Planner
 {
-public:
+  public:
     static constexpr const char* kPluginKind = "planner";
 
     using ParamMap = std::map<std::string, plugin::OptionValue>;
@@ -61,7 +59,8 @@ public:
                std::shared_ptr<const StateValidityChecker> checker, const ParamMap& params = {})
     {
         if (!space || !checker)
-            throw VirtualRobot::VirtualRobotException("Planner::setup: expected a space and a checker, got null");
+            throw VirtualRobot::VirtualRobotException(
+                "Planner::setup: expected a space and a checker, got null");
         for (const auto& [key, value] : params)
             setParam(key, value);
         space_ = std::move(space);
@@ -81,12 +80,14 @@ public:
         }
         if (!space_->satisfiesBounds(start) || !checker_->isValid(start))
         {
-            failure.status = {PlannerStatus::Code::InvalidStart, "the start is out of bounds or invalid"};
+            failure.status = {PlannerStatus::Code::InvalidStart,
+                              "the start is out of bounds or invalid"};
             return failure;
         }
         if (!space_->satisfiesBounds(goal) || !checker_->isValid(goal))
         {
-            failure.status = {PlannerStatus::Code::InvalidGoal, "the goal is out of bounds or invalid"};
+            failure.status = {PlannerStatus::Code::InvalidGoal,
+                              "the goal is out of bounds or invalid"};
             return failure;
         }
         try
@@ -109,8 +110,8 @@ public:
     {
         auto found = params_.find(key);
         if (found == params_.end())
-            throw VirtualRobot::VirtualRobotException("planner '" + name() + "' has no parameter '" +
-                                                      key + "'; it has: " + paramNames());
+            throw VirtualRobot::VirtualRobotException(
+                "planner '" + name() + "' has no parameter '" + key + "'; it has: " + paramNames());
         found->second.set(value);
     }
 
@@ -118,8 +119,8 @@ public:
     {
         auto found = params_.find(key);
         if (found == params_.end())
-            throw VirtualRobot::VirtualRobotException("planner '" + name() + "' has no parameter '" +
-                                                      key + "'; it has: " + paramNames());
+            throw VirtualRobot::VirtualRobotException(
+                "planner '" + name() + "' has no parameter '" + key + "'; it has: " + paramNames());
         return found->second.get();
     }
 
@@ -131,10 +132,9 @@ public:
         return infos;
     }
 
-protected:
+  protected:
     /// Declares a parameter stored in `member` (bool, an integer type, double or std::string).
-    template <class T>
-    void declareParam(const std::string& key, std::string description, T& member)
+    template <class T> void declareParam(const std::string& key, std::string description, T& member)
     {
         static_assert(std::is_same_v<T, bool> || std::is_integral_v<T> ||
                           std::is_floating_point_v<T> || std::is_same_v<T, std::string>,
@@ -181,12 +181,13 @@ protected:
     virtual void onSetup() {}
 
     /// The planner itself. start and goal are valid and inside the bounds.
-    virtual PlannerResult doSolve(const State& start, const State& goal, double timeLimitSeconds) = 0;
+    virtual PlannerResult doSolve(const State& start, const State& goal,
+                                  double timeLimitSeconds) = 0;
 
     const StateSpace& space() const { return *space_; }
     const StateValidityChecker& checker() const { return *checker_; }
 
-private:
+  private:
     struct Param
     {
         std::string description;
@@ -197,10 +198,9 @@ private:
     VirtualRobot::VirtualRobotException wrongType(const std::string& key, const char* expected,
                                                   const plugin::OptionValue& got) const
     {
-        return VirtualRobot::VirtualRobotException("planner '" + name() + "' parameter '" + key +
-                                                   "': expected " + expected + ", got " +
-                                                   plugin::optionTypeName(got) + " " +
-                                                   plugin::optionToString(got));
+        return VirtualRobot::VirtualRobotException(
+            "planner '" + name() + "' parameter '" + key + "': expected " + expected + ", got " +
+            plugin::optionTypeName(got) + " " + plugin::optionToString(got));
     }
 
     std::string paramNames() const

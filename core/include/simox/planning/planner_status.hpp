@@ -28,20 +28,20 @@ struct PlannerStatus
     {
         switch (code)
         {
-            case Code::ExactSolution:
-                return "exact solution";
-            case Code::ApproximateSolution:
-                return "approximate solution";
-            case Code::Timeout:
-                return "timeout";
-            case Code::InvalidStart:
-                return "invalid start";
-            case Code::InvalidGoal:
-                return "invalid goal";
-            case Code::NotSetUp:
-                return "not set up";
-            case Code::Error:
-                return "error";
+        case Code::ExactSolution:
+            return "exact solution";
+        case Code::ApproximateSolution:
+            return "approximate solution";
+        case Code::Timeout:
+            return "timeout";
+        case Code::InvalidStart:
+            return "invalid start";
+        case Code::InvalidGoal:
+            return "invalid goal";
+        case Code::NotSetUp:
+            return "not set up";
+        case Code::Error:
+            return "error";
         }
         return "unknown";
     }

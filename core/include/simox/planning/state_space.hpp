@@ -1,9 +1,7 @@
 #pragma once
 
-#include <VirtualRobot/VirtualRobotException.h>
-
 #include <Eigen/Core>
-
+#include <VirtualRobot/VirtualRobotException.h>
 #include <random>
 #include <string>
 
@@ -17,7 +15,7 @@ using State = Eigen::VectorXd;
 /// construction, so planners on several threads may share one.
 class StateSpace
 {
-public:
+  public:
     /// `lower` and `upper` give the box; `weights` (empty: all 1) scale each dimension in
     /// distance(), e.g. to make a prismatic mm comparable with a revolute rad.
     StateSpace(Eigen::VectorXd lower, Eigen::VectorXd upper, Eigen::VectorXd weights = {})
@@ -31,7 +29,8 @@ public:
                 std::to_string(lower_.size()) + ", upper " + std::to_string(upper_.size()) +
                 ", weights " + std::to_string(weights_.size()));
         if ((upper_.array() < lower_.array()).any())
-            throw VirtualRobot::VirtualRobotException("StateSpace: a lower bound exceeds its upper bound");
+            throw VirtualRobot::VirtualRobotException(
+                "StateSpace: a lower bound exceeds its upper bound");
     }
 
     int dimension() const { return static_cast<int>(lower_.size()); }
@@ -56,11 +55,13 @@ public:
                (state.array() <= upper_.array()).all();
     }
 
-    State enforceBounds(const State& state) const { return state.cwiseMax(lower_).cwiseMin(upper_); }
+    State enforceBounds(const State& state) const
+    {
+        return state.cwiseMax(lower_).cwiseMin(upper_);
+    }
 
     /// A state drawn uniformly from the box.
-    template <class Generator>
-    State sampleUniform(Generator& generator) const
+    template <class Generator> State sampleUniform(Generator& generator) const
     {
         State state(lower_.size());
         for (Eigen::Index i = 0; i < state.size(); ++i)
@@ -68,7 +69,7 @@ public:
         return state;
     }
 
-private:
+  private:
     Eigen::VectorXd lower_;
     Eigen::VectorXd upper_;
     Eigen::VectorXd weights_;

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <simox/planning/state_space.hpp>
-
 #include <functional>
+#include <simox/planning/state_space.hpp>
 #include <utility>
 
 namespace simox::planning
@@ -12,7 +11,7 @@ namespace simox::planning
 /// const and must be thread-safe: parallel planners call it from several threads at once.
 class StateValidityChecker
 {
-public:
+  public:
     virtual ~StateValidityChecker() = default;
     virtual bool isValid(const State& state) const = 0;
 };
@@ -21,14 +20,14 @@ public:
 /// thread-safe.
 class FunctionValidityChecker final : public StateValidityChecker
 {
-public:
+  public:
     explicit FunctionValidityChecker(std::function<bool(const State&)> isValid)
         : isValid_(std::move(isValid))
     {
     }
     bool isValid(const State& state) const override { return isValid_(state); }
 
-private:
+  private:
     std::function<bool(const State&)> isValid_;
 };
 

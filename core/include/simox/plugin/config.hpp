@@ -1,10 +1,9 @@
 #pragma once
 
-#include <simox/core/export.hpp>
-#include <simox/plugin/option_value.hpp>
-
 #include <filesystem>
 #include <map>
+#include <simox/core/export.hpp>
+#include <simox/plugin/option_value.hpp>
 #include <string>
 #include <vector>
 
@@ -45,10 +44,10 @@ struct PluginPathEntry
 /// process environment. Each is optional ("" / empty path = skip).
 struct SIMOX_CORE_EXPORT ConfigSearch
 {
-    std::filesystem::path commandLineFile;   ///< --config FILE (must exist if given)
-    std::filesystem::path environmentFile;   ///< $SIMOX_CONFIG (must exist if set)
-    std::filesystem::path workingDirectory;  ///< looks for ./simox.toml
-    std::filesystem::path userConfigHome;    ///< looks for <dir>/simox/simox.toml
+    std::filesystem::path commandLineFile;  ///< --config FILE (must exist if given)
+    std::filesystem::path environmentFile;  ///< $SIMOX_CONFIG (must exist if set)
+    std::filesystem::path workingDirectory; ///< looks for ./simox.toml
+    std::filesystem::path userConfigHome;   ///< looks for <dir>/simox/simox.toml
 
     /// From the process: the given --config file, SIMOX_CONFIG, the current directory and
     /// $XDG_CONFIG_HOME (or ~/.config).
@@ -69,7 +68,7 @@ struct SIMOX_CORE_EXPORT ConfigSearch
 /// lower one; every other value stays.
 class SIMOX_CORE_EXPORT Config
 {
-public:
+  public:
     /// The built-in defaults, which name only built-in implementations.
     Config();
 
@@ -84,7 +83,8 @@ public:
     std::string backend(const std::string& kind) const;
 
     /// The options given for one backend ("planner", "saba" -> {"sampling_size": 0.05}).
-    std::map<std::string, OptionValue> options(const std::string& kind, const std::string& backend) const;
+    std::map<std::string, OptionValue> options(const std::string& kind,
+                                               const std::string& backend) const;
 
     /// The entry for a dotted key, or nullptr.
     const ConfigEntry* find(const std::string& key) const;
@@ -106,7 +106,7 @@ public:
     /// The kinds the core defines interfaces for.
     static const std::vector<std::string>& standardKinds();
 
-private:
+  private:
     std::map<std::string, ConfigEntry> entries_;
     std::vector<PluginPathEntry> pluginPaths_;
     std::vector<std::string> files_;

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <exception>
 #include <string>
 

@@ -1,13 +1,11 @@
 #pragma once
 
-#include <simox/core/version.hpp>
-
 #include <boost/config.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <exception>
+#include <simox/core/version.hpp>
 #include <type_traits>
 
 namespace simox::plugin
@@ -95,8 +93,7 @@ constexpr bool sameText(const char* a, const char* b) noexcept
     return *a == *b;
 }
 
-template <class Interface>
-void destroyGuarded(void* object) noexcept
+template <class Interface> void destroyGuarded(void* object) noexcept
 {
     // A throwing destructor would call std::terminate here rather than unwind into the host.
     delete static_cast<Interface*>(object);
@@ -110,8 +107,10 @@ void destroyGuarded(void* object) noexcept
 template <class Interface, class Impl>
 constexpr PluginDescriptor makeDescriptor(const char* name, const char* description) noexcept
 {
-    static_assert(std::is_base_of_v<Interface, Impl>, "the implementation must derive from the interface");
-    static_assert(std::has_virtual_destructor_v<Interface>, "a plugin interface needs a virtual destructor");
+    static_assert(std::is_base_of_v<Interface, Impl>,
+                  "the implementation must derive from the interface");
+    static_assert(std::has_virtual_destructor_v<Interface>,
+                  "a plugin interface needs a virtual destructor");
     return PluginDescriptor{kPluginAbiVersion,
                             SIMOX_VERSION_MAJOR,
                             SIMOX_VERSION_MINOR,
@@ -128,11 +127,11 @@ constexpr PluginDescriptor makeDescriptor(const char* name, const char* descript
 // simox_add_plugin(NAME n KIND k ...) defines these, so a SIMOX_PLUGIN that disagrees with the
 // build files fails to compile instead of loading under an unexpected name.
 #if defined(SIMOX_PLUGIN_EXPECTED_NAME) && defined(SIMOX_PLUGIN_EXPECTED_KIND)
-#define SIMOX_PLUGIN_CHECK_BUILD_NAME(KIND_INTERFACE, NAME)                                       \
-    static_assert(::simox::plugin::detail::sameText(NAME, SIMOX_PLUGIN_EXPECTED_NAME),            \
-                  "SIMOX_PLUGIN name differs from simox_add_plugin(NAME ...)");                   \
-    static_assert(::simox::plugin::detail::sameText(KIND_INTERFACE::kPluginKind,                  \
-                                                    SIMOX_PLUGIN_EXPECTED_KIND),                  \
+#define SIMOX_PLUGIN_CHECK_BUILD_NAME(KIND_INTERFACE, NAME)                                        \
+    static_assert(::simox::plugin::detail::sameText(NAME, SIMOX_PLUGIN_EXPECTED_NAME),             \
+                  "SIMOX_PLUGIN name differs from simox_add_plugin(NAME ...)");                    \
+    static_assert(::simox::plugin::detail::sameText(KIND_INTERFACE::kPluginKind,                   \
+                                                    SIMOX_PLUGIN_EXPECTED_KIND),                   \
                   "the interface's kPluginKind differs from simox_add_plugin(KIND ...)")
 #else
 #define SIMOX_PLUGIN_CHECK_BUILD_NAME(KIND_INTERFACE, NAME) static_assert(true, "")
@@ -146,6 +145,7 @@ constexpr PluginDescriptor makeDescriptor(const char* name, const char* descript
 /// make visible (everything else stays hidden).
 #define SIMOX_PLUGIN(KIND_INTERFACE, IMPL_CLASS, NAME, DESCRIPTION)                                \
     SIMOX_PLUGIN_CHECK_BUILD_NAME(KIND_INTERFACE, NAME);                                           \
-    extern "C" BOOST_SYMBOL_EXPORT const ::simox::plugin::PluginDescriptor simox_plugin_descriptor; \
+    extern "C" BOOST_SYMBOL_EXPORT const ::simox::plugin::PluginDescriptor                         \
+        simox_plugin_descriptor;                                                                   \
     const ::simox::plugin::PluginDescriptor simox_plugin_descriptor =                              \
         ::simox::plugin::makeDescriptor<KIND_INTERFACE, IMPL_CLASS>(NAME, DESCRIPTION)

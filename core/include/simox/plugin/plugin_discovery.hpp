@@ -1,13 +1,11 @@
 #pragma once
 
+#include <VirtualRobot/VirtualRobotException.h>
+#include <filesystem>
+#include <memory>
 #include <simox/core/export.hpp>
 #include <simox/plugin/config.hpp>
 #include <simox/plugin/plugin_registry.hpp>
-
-#include <VirtualRobot/VirtualRobotException.h>
-
-#include <filesystem>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,8 +23,8 @@ struct PluginSearchPath
 /// given in `environmentPluginPath` (':'-separated), the config's plugin_paths, then the build
 /// tree's plugin folder when this libsimox-core is the build tree's, else the install's
 /// lib/simox/plugins beside this libsimox-core.
-SIMOX_CORE_EXPORT std::vector<PluginSearchPath> pluginSearchPaths(const Config& config,
-                                                                  const std::string& environmentPluginPath);
+SIMOX_CORE_EXPORT std::vector<PluginSearchPath>
+pluginSearchPaths(const Config& config, const std::string& environmentPluginPath);
 
 /// pluginSearchPaths() with $SIMOX_PLUGIN_PATH read from the process environment.
 SIMOX_CORE_EXPORT std::vector<PluginSearchPath> pluginSearchPaths(const Config& config);

@@ -1,12 +1,11 @@
 #pragma once
 
-#include <simox/core/export.hpp>
-#include <simox/plugin/plugin_descriptor.hpp>
-#include <simox/plugin/plugin_info.hpp>
-
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <simox/core/export.hpp>
+#include <simox/plugin/plugin_descriptor.hpp>
+#include <simox/plugin/plugin_info.hpp>
 #include <string>
 #include <vector>
 
@@ -21,7 +20,7 @@ namespace simox::plugin
 /// may outlive the registry. Member functions may be called from several threads.
 class SIMOX_CORE_EXPORT PluginRegistry
 {
-public:
+  public:
     PluginRegistry();
     ~PluginRegistry();
     PluginRegistry(PluginRegistry&&) noexcept;
@@ -52,8 +51,7 @@ public:
     /// A new object from the loaded plugin `name` of Interface's kind. Throws a
     /// VirtualRobotException naming the plugin, its file and the reason when there is no such
     /// plugin or its factory fails (the plugin is then recorded as refused).
-    template <class Interface>
-    std::shared_ptr<Interface> create(const std::string& name)
+    template <class Interface> std::shared_ptr<Interface> create(const std::string& name)
     {
         Instance instance = createInstance(Interface::kPluginKind, name);
         // Built here, from the typed pointer, so std::enable_shared_from_this works.
@@ -72,7 +70,7 @@ public:
     /// create() without the type: `object` is the plugin's `Interface*` as void*.
     Instance createInstance(const std::string& kind, const std::string& name);
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -1,12 +1,10 @@
 #pragma once
 
-#include <simox/geometry/tri_mesh.hpp>
-#include <simox/plugin/guarded_call.hpp>
-
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <memory>
+#include <simox/geometry/tri_mesh.hpp>
+#include <simox/plugin/guarded_call.hpp>
 #include <string>
 #include <vector>
 
@@ -27,8 +25,8 @@ struct Camera
 {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     double verticalFieldOfViewDegrees = 45.0;
-    double nearPlane = 10.0;     // mm
-    double farPlane = 100000.0;  // mm
+    double nearPlane = 10.0;    // mm
+    double farPlane = 100000.0; // mm
 };
 
 /// Row-major 8-bit RGBA pixels, row 0 at the top.
@@ -43,7 +41,7 @@ struct Image
 /// tests and tools); interactive viewers extend it in their own issue.
 class VisualizationBackend
 {
-public:
+  public:
     static constexpr const char* kPluginKind = "visualization";
 
     virtual ~VisualizationBackend() = default;
@@ -57,7 +55,7 @@ public:
                                    [&] { return doRender(items, camera, width, height); });
     }
 
-protected:
+  protected:
     virtual Image doRender(const std::vector<RenderItem>& items, const Camera& camera, int width,
                            int height) = 0;
 };
