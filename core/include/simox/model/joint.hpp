@@ -51,6 +51,6 @@ struct Joint
 };
 
 /// Applies limits as Simox does: clamps into [lo, hi], or wraps a limitless joint.
-double applyJointLimits(const Joint& joint, double value);
+SIMOX_CORE_EXPORT double applyJointLimits(const Joint& joint, double value);
 
 } // namespace simox::model

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <simox/core/export.hpp>
 #include <simox/math/pose.hpp>
 #include <simox/model/robot_model.hpp>
 
@@ -14,7 +15,7 @@ namespace simox::model
 ///
 /// Cheap to copy; one per thread or per hypothesis. Consistent after every call of the
 /// kinematics functions (they update the poses they affect).
-struct RobotData
+struct SIMOX_CORE_EXPORT RobotData
 {
     /// Joint values in RobotModel::jointNodes() order (rad or mm).
     Eigen::VectorXd q;

@@ -27,6 +27,6 @@ struct SensorSpec
     GeometrySpec visualization;
 };
 
-const char* toString(SensorSpec::Type type);
+SIMOX_CORE_EXPORT const char* toString(SensorSpec::Type type);
 
 } // namespace simox::model

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <simox/core/export.hpp>
+
 #include <cstdint>
 
 namespace simox::model
@@ -19,6 +21,6 @@ enum class JointType : std::uint8_t
     Prismatic
 };
 
-const char* toString(JointType type);
+SIMOX_CORE_EXPORT const char* toString(JointType type);
 
 } // namespace simox::model
