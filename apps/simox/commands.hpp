@@ -16,6 +16,7 @@ struct Command
 
 int runPlugins(int argc, char** argv);
 int runConfig(int argc, char** argv);
+int runFk(int argc, char** argv);
 int runMesh(int argc, char** argv);
 
 } // namespace simox::tool

@@ -18,6 +18,7 @@ const Command kCommands[] = {
     {"config", "show the effective configuration and where each value came from",
      simox::tool::runConfig},
     {"mesh", "mesh file: triangle/vertex counts, box in mm, loader used", simox::tool::runMesh},
+    {"fk", "global pose of every node of a robot after setting joint values", simox::tool::runFk},
 };
 
 void printHelp(std::ostream& out)

@@ -17,30 +17,19 @@ const simox::geometry::MeshLoaderSet& defaultMeshLoaders()
     // Built once, then only read: the manual's one-argument loadRobot() needs some default, and
     // the loaders are stateless. Callers that want control pass LoadOptions::meshLoaders.
     static const simox::geometry::MeshLoaderSet loaders = [] {
-        simox::geometry::MeshLoaderSet set;
         try
         {
-            const simox::plugin::Config config = simox::plugin::loadConfig(simox::plugin::ConfigSearch::fromEnvironment());
+            const simox::plugin::Config config =
+                simox::plugin::loadConfig(simox::plugin::ConfigSearch::fromEnvironment());
             simox::plugin::PluginRegistry registry = simox::plugin::discoverPlugins(config);
-            for (const std::string& name : registry.names(simox::geometry::MeshLoader::kPluginKind))
-            {
-                if (set.find(name))
-                    continue;
-                try
-                {
-                    set.add(registry.create<simox::geometry::MeshLoader>(name));
-                }
-                catch (const VirtualRobotException& e)
-                {
-                    std::cerr << "simox: warning: mesh loader plugin '" << name << "' unusable: " << e.what() << '\n';
-                }
-            }
+            return simox::geometry::MeshLoaderSet::withPlugins(registry);
         }
         catch (const VirtualRobotException& e)
         {
+            // A broken config must not make robots unloadable: fall back to the built-ins.
             std::cerr << "simox: warning: mesh loader plugins not available: " << e.what() << '\n';
+            return simox::geometry::MeshLoaderSet();
         }
-        return set;
     }();
     return loaders;
 }
