@@ -1,0 +1,1 @@
+simox_add_test(test_scene_io SOURCES test_scene_io.cpp)
