@@ -1,10 +1,9 @@
 #pragma once
 // Small robot models built in code for the facade tests (no XML).
 
-#include <simox/model/robot_model.hpp>
-
 #include <cmath>
 #include <memory>
+#include <simox/model/robot_model.hpp>
 #include <string>
 #include <vector>
 
@@ -14,7 +13,8 @@ namespace facade_test
 using Builder = simox::model::RobotModelBuilder;
 
 inline Builder::NodeEntry node(const std::string& name, const Eigen::Vector3d& offset,
-                               simox::model::JointType type, const std::vector<std::string>& children,
+                               simox::model::JointType type,
+                               const std::vector<std::string>& children,
                                Eigen::Vector3d axis = Eigen::Vector3d::UnitZ())
 {
     Builder::NodeEntry e;

@@ -6,7 +6,6 @@
 #include <VirtualRobot/Nodes/RobotNode.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <gtest/gtest.h>
 
 using namespace VirtualRobot;
@@ -59,10 +58,13 @@ TEST(FacadeGrasp, AccessorsCloneAndXml)
     EXPECT_FLOAT_EQ(c->getQuality(), 0.5f);
     EXPECT_EQ(c->getConfiguration().at("Finger"), 0.25f);
     const std::string xml = g.toXML(1);
-    EXPECT_NE(xml.find("\t<Grasp name='g1' quality='0.5' Creation='manual' Preshape='half'>"), std::string::npos) << xml;
+    EXPECT_NE(xml.find("\t<Grasp name='g1' quality='0.5' Creation='manual' Preshape='half'>"),
+              std::string::npos)
+        << xml;
     EXPECT_NE(xml.find("<row1 c1='1' c2='0' c3='0' c4='1'/>"), std::string::npos) << xml;
     EXPECT_NE(xml.find("<row3 c1='0' c2='0' c3='1' c4='3'/>"), std::string::npos) << xml;
-    EXPECT_NE(xml.find("<Node name='Finger' unit='radian' value='0.25'/>"), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<Node name='Finger' unit='radian' value='0.25'/>"), std::string::npos)
+        << xml;
 }
 
 TEST(FacadeGraspSet, LookupsAndErrors)
@@ -77,16 +79,19 @@ TEST(FacadeGraspSet, LookupsAndErrors)
     EXPECT_EQ(set->getGrasp("b"), g2);
     EXPECT_EQ(set->getGrasp("c"), nullptr);
     EXPECT_THROW(set->getGrasp(2), VirtualRobotException);
-    EXPECT_THROW(set->addGrasp(std::make_shared<Grasp>("a", "TwoLink", "Hand", Eigen::Matrix4f::Identity())),
-                 VirtualRobotException);
-    EXPECT_THROW(set->addGrasp(std::make_shared<Grasp>("x", "Other", "Hand", Eigen::Matrix4f::Identity())),
-                 VirtualRobotException);
+    EXPECT_THROW(
+        set->addGrasp(std::make_shared<Grasp>("a", "TwoLink", "Hand", Eigen::Matrix4f::Identity())),
+        VirtualRobotException);
+    EXPECT_THROW(
+        set->addGrasp(std::make_shared<Grasp>("x", "Other", "Hand", Eigen::Matrix4f::Identity())),
+        VirtualRobotException);
     GraspSetPtr copy = set->clone();
     EXPECT_NE(copy->getGrasp(0), g1);
     EXPECT_TRUE(set->removeGrasp(g1));
     EXPECT_EQ(set->getSize(), 1u);
     EXPECT_EQ(copy->getSize(), 2u);
-    EXPECT_NE(copy->toXML().find("<GraspSet name='set' RobotType='TwoLink' EndEffector='Hand'>"), std::string::npos);
+    EXPECT_NE(copy->toXML().find("<GraspSet name='set' RobotType='TwoLink' EndEffector='Hand'>"),
+              std::string::npos);
 
     ManipulationObject object("cup");
     object.addGraspSet(copy);
@@ -96,7 +101,8 @@ TEST(FacadeGraspSet, LookupsAndErrors)
     EXPECT_EQ(object.getGrasp("b")->getName(), "b");
     EXPECT_EQ(object.getGrasp("zzz"), nullptr);
     EXPECT_THROW(object.addGraspSet(copy), VirtualRobotException);
-    EXPECT_THROW(object.addGraspSet(std::make_shared<GraspSet>("set", "TwoLink", "Hand")), VirtualRobotException);
+    EXPECT_THROW(object.addGraspSet(std::make_shared<GraspSet>("set", "TwoLink", "Hand")),
+                 VirtualRobotException);
 
     RobotPtr robot = Robot::create(facade_test::twoLinkArm());
     EXPECT_EQ(object.getGraspSet(robot->getEndEffector("Hand")), copy);

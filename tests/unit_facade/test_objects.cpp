@@ -4,7 +4,6 @@
 #include <VirtualRobot/SceneObjectSet.h>
 #include <VirtualRobot/VirtualRobotException.h>
 #include <VirtualRobot/Visualization/VisualizationNode.h>
-
 #include <gtest/gtest.h>
 
 using namespace VirtualRobot;
@@ -12,7 +11,8 @@ using namespace VirtualRobot;
 namespace
 {
 
-void expectBounds(const simox::geometry::TriMesh& mesh, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi)
+void expectBounds(const simox::geometry::TriMesh& mesh, const Eigen::Vector3f& lo,
+                  const Eigen::Vector3f& hi)
 {
     Eigen::Vector3f mn = mesh.vertices.front(), mx = mesh.vertices.front();
     for (const Eigen::Vector3f& v : mesh.vertices)

@@ -7,9 +7,8 @@
 #include <VirtualRobot/Sensor/CameraSensor.h>
 #include <VirtualRobot/VirtualRobotException.h>
 #include <VirtualRobot/Visualization/VisualizationNode.h>
-#include <simox/model/kinematics.hpp>
-
 #include <gtest/gtest.h>
+#include <simox/model/kinematics.hpp>
 
 using namespace VirtualRobot;
 
@@ -81,7 +80,8 @@ TEST(FacadeRobot, HandComputedPoses)
     // TCP frame: x -> -x global, y -> -y global; object is 50 mm along global +y = local -y.
     expectPosition(local, {0, -50, 0});
     EXPECT_TRUE(tcp->toGlobalCoordinateSystem(local).isApprox(object, 1e-5f));
-    EXPECT_TRUE(tcp->toLocalCoordinateSystemVec({-100, 250, 100}).isApprox(Eigen::Vector3f(0, -50, 0), 1e-4f));
+    EXPECT_TRUE(tcp->toLocalCoordinateSystemVec({-100, 250, 100})
+                    .isApprox(Eigen::Vector3f(0, -50, 0), 1e-4f));
 
     // Axis of Joint2 in global coordinates stays +z.
     auto j2r = std::dynamic_pointer_cast<RobotNodeRevolute>(j2);
@@ -102,7 +102,7 @@ TEST(FacadeRobot, LimitsClampAndCanBeChanged)
     RobotPtr before = robot->clone();
     j2->setJointLimits(-1.0f, 1.0f);
     EXPECT_FLOAT_EQ(j2->getJointLimitHi(), 1.0f);
-    EXPECT_FLOAT_EQ(j2->getJointValue(), 1.0f); // re-clamped
+    EXPECT_FLOAT_EQ(j2->getJointValue(), 1.0f);                               // re-clamped
     EXPECT_FLOAT_EQ(before->getRobotNode("Joint2")->getJointLimitHi(), 2.0f); // copy on write
     EXPECT_THROW(j2->setJointLimits(1.0f, -1.0f), VirtualRobotException);
 
@@ -125,7 +125,8 @@ TEST(FacadeRobot, CloneHasIndependentJointsAndSharesTheModel)
     copy->setGlobalPose(poseAt({1000, 0, 0}));
     EXPECT_FLOAT_EQ(robot->getRobotNode("Joint1")->getJointValue(), 0.3f);
     EXPECT_TRUE(robot->getGlobalPose().isIdentity());
-    EXPECT_NE(copy->getRobotNode("TCP")->getGlobalPose()(0, 3), robot->getRobotNode("TCP")->getGlobalPose()(0, 3));
+    EXPECT_NE(copy->getRobotNode("TCP")->getGlobalPose()(0, 3),
+              robot->getRobotNode("TCP")->getGlobalPose()(0, 3));
     // The clone's collision/visual owners are the clone's nodes.
     EXPECT_EQ(copy->getRobotNode("Joint1")->getRobot(), copy);
 }
@@ -153,7 +154,8 @@ TEST(FacadeRobot, CollisionModelFollowsNodeAndSurvivesRobot)
     mesh->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     mesh->triangles = {{0, 1, 2}};
     simox::model::RobotModelBuilder b("Stick", "", "Root");
-    auto root = facade_test::node("Root", Eigen::Vector3d::Zero(), simox::model::JointType::Revolute, {"Link"});
+    auto root = facade_test::node("Root", Eigen::Vector3d::Zero(),
+                                  simox::model::JointType::Revolute, {"Link"});
     b.addNode(root);
     auto link = facade_test::node("Link", {100, 0, 0}, simox::model::JointType::Fixed, {});
     link.node.collision.present = true;
@@ -214,9 +216,11 @@ TEST(FacadeRobot, GlobalPoseAndGlobalPoseForRobotNode)
     // Base rotated 90°: TCP at q=(0.4,0): base + Rz(90)*(Rz(0.4)*(300,0,0) + (0,0,100)).
     const Eigen::Vector3f inBase(300.0f * std::cos(0.4f), 300.0f * std::sin(0.4f), 100.0f);
     const Eigen::Vector3f expected =
-        Eigen::Vector3f(100, 0, 0) + Eigen::AngleAxisf(static_cast<float>(M_PI_2), Eigen::Vector3f::UnitZ()) * inBase;
+        Eigen::Vector3f(100, 0, 0) +
+        Eigen::AngleAxisf(static_cast<float>(M_PI_2), Eigen::Vector3f::UnitZ()) * inBase;
     expectPosition(robot->getRobotNode("TCP")->getGlobalPose(), expected);
-    EXPECT_TRUE((robot->getRobotNode("TCP")->getPoseInRootFrame().block<3, 1>(0, 3).isApprox(inBase, 1e-4f)));
+    EXPECT_TRUE((robot->getRobotNode("TCP")->getPoseInRootFrame().block<3, 1>(0, 3).isApprox(
+        inBase, 1e-4f)));
 
     const Eigen::Matrix4f target = poseAt({500, -200, 50}, 0.3f);
     RobotNodePtr tcp = robot->getRobotNode("TCP");

@@ -6,7 +6,6 @@
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotConfig.h>
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <gtest/gtest.h>
 
 using namespace VirtualRobot;
@@ -35,11 +34,13 @@ TEST(FacadeRobotConfig, ManualSnippet)
     c->setTCP("TCP");
     EXPECT_EQ(c->getTCP()->getName(), "TCP");
     const std::string xml = c->toXML();
-    EXPECT_NE(xml.find("<Node name='Joint1' unit='radian' value='0.5'/>"), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<Node name='Joint1' unit='radian' value='0.5'/>"), std::string::npos)
+        << xml;
 
     robot->setJointValues(std::map<std::string, float>{{"Joint1", -0.1f}, {"Slider", 20.0f}});
     EXPECT_FLOAT_EQ(robot->getRobotNode("Slider")->getJointValue(), 20.0f);
-    EXPECT_THROW(robot->setJointValues(std::map<std::string, float>{{"Nope", 0.0f}}), VirtualRobotException);
+    EXPECT_THROW(robot->setJointValues(std::map<std::string, float>{{"Nope", 0.0f}}),
+                 VirtualRobotException);
 }
 
 TEST(FacadeRobotConfig, DoesNotKeepTheRobotAlive)
@@ -79,7 +80,8 @@ TEST(FacadeEndEffector, DefinitionPreshapesAndOpening)
     EXPECT_FLOAT_EQ(eef->getPreshape("half")->getConfig("Finger"), 0.75f);
 
     eef->openActors();
-    EXPECT_FLOAT_EQ(robot->getRobotNode("Finger")->getJointValue(), 0.0f); // direction > 0: lower limit
+    EXPECT_FLOAT_EQ(robot->getRobotNode("Finger")->getJointValue(),
+                    0.0f); // direction > 0: lower limit
 
     EXPECT_THROW(eef->closeActors(), VirtualRobotException);
     EXPECT_THROW(eef->closeActors(SceneObjectPtr()), VirtualRobotException);

@@ -6,7 +6,6 @@
 #include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/SceneObjectSet.h>
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <gtest/gtest.h>
 
 using namespace VirtualRobot;
@@ -56,7 +55,8 @@ TEST(FacadeRobotNodeSet, SizeMismatchNamesBothCounts)
     }
     catch (const VirtualRobotException& e)
     {
-        EXPECT_NE(std::string(e.what()).find("expected 2 values, got 3"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("expected 2 values, got 3"), std::string::npos)
+            << e.what();
     }
     EXPECT_THROW(arm->setJointValues(Eigen::VectorXf(1)), VirtualRobotException);
     EXPECT_THROW(arm->getNode(2), VirtualRobotException);

@@ -1,9 +1,7 @@
 #include <VirtualRobot/RuntimeEnvironment.h>
-
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 
 using namespace VirtualRobot;
 namespace fs = std::filesystem;
@@ -13,7 +11,7 @@ namespace
 
 class FacadeRuntimeEnvironment : public ::testing::Test
 {
-protected:
+  protected:
     void SetUp() override
     {
         RuntimeEnvironment::cleanup();
@@ -65,8 +63,9 @@ TEST_F(FacadeRuntimeEnvironment, CommandLineDataPathsAndConsideredKeys)
     RuntimeEnvironment::considerKey("scene");
     const std::string dataPath = root_.string();
     const std::string second = (root_ / "robots").string();
-    std::vector<std::string> args = {"prog", "--data-path", dataPath, "--robot", "/robots/Arm/arm.xml",
-                                      "--unknown", "x", "--scene=kitchen.xml", "--data-path=" + second};
+    std::vector<std::string> args = {"prog",    "--data-path",         dataPath,
+                                     "--robot", "/robots/Arm/arm.xml", "--unknown",
+                                     "x",       "--scene=kitchen.xml", "--data-path=" + second};
     std::vector<char*> argv;
     for (std::string& a : args)
         argv.push_back(a.data());
@@ -94,6 +93,7 @@ TEST_F(FacadeRuntimeEnvironment, EnvironmentVariableAndProjectDataFolder)
     ::unsetenv("SIMOX_DATA_PATH");
     ASSERT_FALSE(paths.empty());
     EXPECT_EQ(paths.front(), root_.string());
-    EXPECT_NE(std::find(paths.begin(), paths.end(), fs::path(SIMOX_PROJECT_DATA_DIR).lexically_normal().string()),
+    EXPECT_NE(std::find(paths.begin(), paths.end(),
+                        fs::path(SIMOX_PROJECT_DATA_DIR).lexically_normal().string()),
               paths.end());
 }

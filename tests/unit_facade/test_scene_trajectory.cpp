@@ -10,7 +10,6 @@
 #include <VirtualRobot/SceneObjectSet.h>
 #include <VirtualRobot/Trajectory.h>
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <gtest/gtest.h>
 
 using namespace VirtualRobot;
@@ -30,7 +29,8 @@ TEST(FacadeTrajectory, SizeChecksLengthAndXml)
     trajectory->apply(1);
     EXPECT_FLOAT_EQ(robot->getRobotNode("Joint2")->getJointValue(), 2.0f); // clamped to the limit
     const std::string xml = trajectory->toXML();
-    EXPECT_NE(xml.find("<Trajectory Robot='TwoLink' RobotNodeSet='Arm' name='path' dim='2'>"), std::string::npos)
+    EXPECT_NE(xml.find("<Trajectory Robot='TwoLink' RobotNodeSet='Arm' name='path' dim='2'>"),
+              std::string::npos)
         << xml;
     EXPECT_NE(xml.find("<c value='4'/>"), std::string::npos);
     trajectory->reset();

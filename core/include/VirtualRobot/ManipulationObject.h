@@ -3,7 +3,6 @@
 #include <VirtualRobot/Obstacle.h>
 #include <VirtualRobot/VirtualRobot.h>
 #include <simox/core/export.hpp>
-
 #include <string>
 #include <vector>
 
@@ -13,7 +12,7 @@ namespace VirtualRobot
 /// An object that can be grasped: an obstacle with grasp sets per robot type and end effector.
 class SIMOX_CORE_EXPORT ManipulationObject : public Obstacle
 {
-public:
+  public:
     ManipulationObject(const std::string& name, VisualizationNodePtr visualization = {},
                        CollisionModelPtr collisionModel = {}, const Physics& physics = {});
     ~ManipulationObject() override;
@@ -38,7 +37,7 @@ public:
 
     std::string toString() const override;
 
-private:
+  private:
     std::vector<GraspSetPtr> graspSets_;
 };
 

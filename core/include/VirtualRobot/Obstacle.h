@@ -2,11 +2,10 @@
 
 #include <VirtualRobot/SceneObject.h>
 #include <VirtualRobot/VirtualRobot.h>
+#include <memory>
 #include <simox/core/export.hpp>
 #include <simox/geometry/primitives.hpp>
 #include <simox/geometry/tri_mesh.hpp>
-
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,7 +15,7 @@ namespace VirtualRobot
 /// A free object of a scene with a stored pose: a table, a wall, a box.
 class SIMOX_CORE_EXPORT Obstacle : public SceneObject
 {
-public:
+  public:
     Obstacle(const std::string& name, VisualizationNodePtr visualization = {},
              CollisionModelPtr collisionModel = {}, const Physics& physics = {});
     ~Obstacle() override;
@@ -38,8 +37,14 @@ public:
 
     /// The exact primitive shapes, when the obstacle was made from primitives (for collision
     /// backends with native shapes); empty otherwise.
-    const std::vector<simox::geometry::PlacedPrimitive>& getPrimitives() const { return primitives_; }
-    void setPrimitives(std::vector<simox::geometry::PlacedPrimitive> primitives) { primitives_ = std::move(primitives); }
+    const std::vector<simox::geometry::PlacedPrimitive>& getPrimitives() const
+    {
+        return primitives_;
+    }
+    void setPrimitives(std::vector<simox::geometry::PlacedPrimitive> primitives)
+    {
+        primitives_ = std::move(primitives);
+    }
 
     /// The file the obstacle was loaded from ("" when made in code).
     const std::string& getFilename() const { return filename_; }
@@ -48,7 +53,7 @@ public:
     /// A copy at the same pose with its own visualization and collision model (meshes shared).
     ObstaclePtr clone(const std::string& newName = "") const;
 
-protected:
+  protected:
     /// Copies pose, geometry, physics, primitives and filename into `copy`.
     void copyInto(Obstacle& copy) const;
 

@@ -1,10 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <simox/core/export.hpp>
 #include <simox/model/physics.hpp>
-
-#include <Eigen/Core>
-
 #include <string>
 #include <vector>
 

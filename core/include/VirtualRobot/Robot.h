@@ -1,16 +1,14 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <VirtualRobot/SceneObject.h>
 #include <VirtualRobot/VirtualRobot.h>
 #include <VirtualRobot/Visualization/Visualization.h>
+#include <map>
+#include <memory>
 #include <simox/core/export.hpp>
 #include <simox/model/robot_data.hpp>
 #include <simox/model/robot_model.hpp>
-
-#include <Eigen/Core>
-
-#include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,7 +25,7 @@ namespace VirtualRobot
 /// (or one clone) per thread, or the engine's (model, data) functions directly.
 class SIMOX_CORE_EXPORT Robot : public SceneObject
 {
-public:
+  public:
     /// Builds the facade objects for every node, node set, end effector and sensor of `model`,
     /// with joints at their initial values.
     static RobotPtr create(std::shared_ptr<const simox::model::RobotModel> model);
@@ -122,7 +120,7 @@ public:
 
     std::string toString() const override;
 
-private:
+  private:
     explicit Robot(std::shared_ptr<const simox::model::RobotModel> model);
     RobotPtr self() const;
     void buildNodeSetsAndEndEffectors();

@@ -1,9 +1,8 @@
 #pragma once
 
 #include <VirtualRobot/VirtualRobot.h>
-#include <simox/core/export.hpp>
-
 #include <map>
+#include <simox/core/export.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,7 +15,7 @@ namespace VirtualRobot
 /// Holds its robot weakly, so configurations stored anywhere never keep a robot alive.
 class SIMOX_CORE_EXPORT RobotConfig
 {
-public:
+  public:
     struct Configuration
     {
         std::string name;
@@ -66,7 +65,7 @@ public:
                                        int tabs = 0);
     void print() const;
 
-private:
+  private:
     RobotWeakPtr robot_;
     std::string name_;
     std::string tcpName_;

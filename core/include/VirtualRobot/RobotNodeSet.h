@@ -1,12 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <VirtualRobot/VirtualRobot.h>
+#include <initializer_list>
 #include <simox/core/export.hpp>
 #include <simox/model/node_set_spec.hpp>
-
-#include <Eigen/Core>
-
-#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -18,7 +16,7 @@ namespace VirtualRobot
 /// made with createRobotNodeSet(..., registerToRobot = false) holds its robot itself.
 class SIMOX_CORE_EXPORT RobotNodeSet
 {
-public:
+  public:
     /// A new set of the named nodes. kinematicRoot "" -> the robot's root, tcp "" -> last node.
     /// When `registerToRobot`, the set is added to the robot's model (copy on write) and the
     /// robot's own set object is returned. Throws for unknown node names or a duplicate set.
@@ -86,7 +84,7 @@ public:
     std::string toString() const;
     void print() const;
 
-private:
+  private:
     friend class Robot;
     RobotNodeSet(Robot& robot, simox::model::NodeSetSpec spec, RobotPtr keepAlive);
     RobotNodePtr nodeAt(simox::model::NodeIndex index) const;

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <simox/core/export.hpp>
-
 #include <map>
+#include <simox/core/export.hpp>
 #include <string>
 #include <vector>
 
@@ -16,7 +15,7 @@ namespace VirtualRobot
 /// directory) and the project's own data folder (spec §2.1).
 class SIMOX_CORE_EXPORT RuntimeEnvironment
 {
-public:
+  public:
     RuntimeEnvironment() = delete;
 
     /// Adds an existing directory (others are ignored, with a message unless `quiet`).

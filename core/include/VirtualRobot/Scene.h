@@ -2,7 +2,6 @@
 
 #include <VirtualRobot/VirtualRobot.h>
 #include <simox/core/export.hpp>
-
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,7 +13,7 @@ namespace VirtualRobot
 /// object sets and trajectories (<Scene>).
 class SIMOX_CORE_EXPORT Scene
 {
-public:
+  public:
     explicit Scene(const std::string& name);
 
     const std::string& getName() const { return name_; }
@@ -44,7 +43,10 @@ public:
     bool removeManipulationObject(const ManipulationObjectPtr& object);
     bool hasManipulationObject(const std::string& name) const;
     ManipulationObjectPtr getManipulationObject(const std::string& name) const;
-    const std::vector<ManipulationObjectPtr>& getManipulationObjects() const { return manipulationObjects_; }
+    const std::vector<ManipulationObjectPtr>& getManipulationObjects() const
+    {
+        return manipulationObjects_;
+    }
 
     void addSceneObjectSet(const SceneObjectSetPtr& set);
     bool hasSceneObjectSet(const std::string& name) const;
@@ -61,7 +63,7 @@ public:
     std::string toString() const;
     void print() const;
 
-private:
+  private:
     std::string name_;
     std::vector<RobotPtr> robots_;
     std::vector<std::pair<RobotPtr, std::vector<RobotConfigPtr>>> robotConfigs_;

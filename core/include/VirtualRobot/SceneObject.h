@@ -1,12 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <VirtualRobot/Physics.h>
 #include <VirtualRobot/VirtualRobot.h>
-#include <simox/core/export.hpp>
-
-#include <Eigen/Core>
-
 #include <memory>
+#include <simox/core/export.hpp>
 #include <string>
 #include <vector>
 
@@ -21,7 +19,7 @@ namespace VirtualRobot
 /// object follow its pose.
 class SIMOX_CORE_EXPORT SceneObject : public std::enable_shared_from_this<SceneObject>
 {
-public:
+  public:
     enum VisualizationType
     {
         Full,         ///< the visual mesh
@@ -73,7 +71,7 @@ public:
     virtual std::string toString() const;
     void print() const;
 
-protected:
+  protected:
     /// Call from a derived destructor while getGlobalPose() still works, so that geometry the
     /// user still holds keeps the last pose.
     void detachGeometry();

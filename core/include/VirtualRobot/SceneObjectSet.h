@@ -2,7 +2,6 @@
 
 #include <VirtualRobot/VirtualRobot.h>
 #include <simox/core/export.hpp>
-
 #include <string>
 #include <vector>
 
@@ -13,7 +12,7 @@ namespace VirtualRobot
 /// environment a planner checks against.
 class SIMOX_CORE_EXPORT SceneObjectSet
 {
-public:
+  public:
     explicit SceneObjectSet(const std::string& name = "");
 
     const std::string& getName() const { return name_; }
@@ -39,7 +38,7 @@ public:
     SceneObjectSetPtr clone(const std::string& newName = "") const;
     std::string toXML(int tabs = 0) const;
 
-private:
+  private:
     std::string name_;
     std::vector<SceneObjectPtr> objects_;
 };

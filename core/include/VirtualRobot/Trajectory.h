@@ -1,10 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <VirtualRobot/VirtualRobot.h>
 #include <simox/core/export.hpp>
-
-#include <Eigen/Core>
-
 #include <string>
 #include <vector>
 
@@ -14,7 +12,7 @@ namespace VirtualRobot
 /// A sequence of joint configurations of one node set (rad or mm, in node-set order).
 class SIMOX_CORE_EXPORT Trajectory
 {
-public:
+  public:
     Trajectory(const RobotNodeSetPtr& rns, const std::string& name = "Trajectory");
 
     const std::string& getName() const { return name_; }
@@ -44,7 +42,7 @@ public:
     /// <Trajectory Robot RobotNodeSet name dim> with <Point><c value/></Point> (spec §9).
     std::string toXML(int tabs = 0) const;
 
-private:
+  private:
     RobotNodeSetPtr rns_;
     std::string name_;
     unsigned int dimension_;

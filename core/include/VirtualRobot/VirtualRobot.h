@@ -2,9 +2,8 @@
 // The manual's API (namespace VirtualRobot): forward declarations and the `XxxPtr` aliases.
 // Include the class headers (VirtualRobot/Robot.h, ...) for the definitions.
 
-#include <simox/core/export.hpp>
-
 #include <memory>
+#include <simox/core/export.hpp>
 
 namespace VirtualRobot
 {

@@ -3,7 +3,6 @@
 #include <VirtualRobot/Grasping/GraspSet.h>
 #include <VirtualRobot/ManipulationObject.h>
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <algorithm>
 #include <sstream>
 
@@ -20,9 +19,11 @@ ManipulationObject::~ManipulationObject() = default;
 
 void ManipulationObject::addGraspSet(const GraspSetPtr& graspSet)
 {
-    THROW_VR_EXCEPTION_IF(!graspSet, "ManipulationObject <" + getName() + ">: addGraspSet with a null set");
-    THROW_VR_EXCEPTION_IF(hasGraspSet(graspSet), "ManipulationObject <" + getName() + ">: grasp set <" +
-                                                     graspSet->getName() + "> already added");
+    THROW_VR_EXCEPTION_IF(!graspSet,
+                          "ManipulationObject <" + getName() + ">: addGraspSet with a null set");
+    THROW_VR_EXCEPTION_IF(hasGraspSet(graspSet), "ManipulationObject <" + getName() +
+                                                     ">: grasp set <" + graspSet->getName() +
+                                                     "> already added");
     THROW_VR_EXCEPTION_IF(getGraspSet(graspSet->getName()) != nullptr,
                           "ManipulationObject <" + getName() + ">: a grasp set named <" +
                               graspSet->getName() + "> already exists");
@@ -48,7 +49,8 @@ bool ManipulationObject::hasGraspSet(const std::string& robotType, const std::st
     return getGraspSet(robotType, eefName) != nullptr;
 }
 
-GraspSetPtr ManipulationObject::getGraspSet(const std::string& robotType, const std::string& eefName) const
+GraspSetPtr ManipulationObject::getGraspSet(const std::string& robotType,
+                                            const std::string& eefName) const
 {
     for (const GraspSetPtr& g : graspSets_)
         if (g->getRobotType() == robotType && g->getEndEffector() == eefName)

@@ -17,9 +17,10 @@ ObstaclePtr fromPrimitive(const simox::geometry::PrimitiveShape& shape,
     simox::geometry::Material material;
     material.diffuse = color;
     mesh.materials = {material};
-    ObstaclePtr obstacle =
-        Obstacle::createFromMesh(name, std::make_shared<const simox::geometry::TriMesh>(std::move(mesh)));
-    obstacle->setPrimitives({simox::geometry::PlacedPrimitive{shape, Eigen::Isometry3d::Identity()}});
+    ObstaclePtr obstacle = Obstacle::createFromMesh(
+        name, std::make_shared<const simox::geometry::TriMesh>(std::move(mesh)));
+    obstacle->setPrimitives(
+        {simox::geometry::PlacedPrimitive{shape, Eigen::Isometry3d::Identity()}});
     return obstacle;
 }
 

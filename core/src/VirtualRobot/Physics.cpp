@@ -1,5 +1,4 @@
 #include <VirtualRobot/Physics.h>
-
 #include <sstream>
 
 namespace VirtualRobot

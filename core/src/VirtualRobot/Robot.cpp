@@ -15,7 +15,6 @@
 #include <VirtualRobot/Visualization/VisualizationNode.h>
 #include <simox/math/pose.hpp>
 #include <simox/model/kinematics.hpp>
-
 #include <sstream>
 
 namespace VirtualRobot
@@ -57,8 +56,8 @@ Robot::Robot(std::shared_ptr<const simox::model::RobotModel> model)
         {
             auto visualization = std::make_shared<VisualizationNode>(n.visualization.mesh, n.name);
             if (n.coordinateAxis.enabled)
-                visualization->showCoordinateSystem(true, static_cast<float>(n.coordinateAxis.scaling),
-                                                    n.coordinateAxis.text);
+                visualization->showCoordinateSystem(
+                    true, static_cast<float>(n.coordinateAxis.scaling), n.coordinateAxis.text);
             node->setVisualization(std::move(visualization));
         }
         if (n.collision.hasMesh())
@@ -91,7 +90,8 @@ Robot::~Robot() = default;
 
 RobotPtr Robot::self() const
 {
-    return std::const_pointer_cast<Robot>(std::static_pointer_cast<const Robot>(shared_from_this()));
+    return std::const_pointer_cast<Robot>(
+        std::static_pointer_cast<const Robot>(shared_from_this()));
 }
 
 void Robot::buildNodeSetsAndEndEffectors()
@@ -124,12 +124,12 @@ RobotPtr Robot::clone(const std::string& newName) const
 void Robot::setModel(std::shared_ptr<const simox::model::RobotModel> model)
 {
     THROW_VR_EXCEPTION_IF(!model, "Robot::setModel: the model is null");
-    THROW_VR_EXCEPTION_IF(model->numberOfNodes() != model_->numberOfNodes() || model->nq() != model_->nq(),
-                          "Robot::setModel: expected a model with " +
-                              std::to_string(model_->numberOfNodes()) + " nodes and " +
-                              std::to_string(model_->nq()) + " joints, got " +
-                              std::to_string(model->numberOfNodes()) + " nodes and " +
-                              std::to_string(model->nq()) + " joints");
+    THROW_VR_EXCEPTION_IF(
+        model->numberOfNodes() != model_->numberOfNodes() || model->nq() != model_->nq(),
+        "Robot::setModel: expected a model with " + std::to_string(model_->numberOfNodes()) +
+            " nodes and " + std::to_string(model_->nq()) + " joints, got " +
+            std::to_string(model->numberOfNodes()) + " nodes and " + std::to_string(model->nq()) +
+            " joints");
     for (std::size_t i = 0; i < model->numberOfNodes(); ++i)
         THROW_VR_EXCEPTION_IF(model->nodes()[i].name != model_->nodes()[i].name,
                               "Robot::setModel: node " + std::to_string(i) + " is <" +
@@ -279,14 +279,16 @@ bool Robot::setConfig(const RobotConfigPtr& config)
 
 void Robot::setJointValue(const RobotNodePtr& node, float value)
 {
-    THROW_VR_EXCEPTION_IF(!hasRobotNode(node), "Robot <" + getName() + ">: setJointValue with a node of another robot");
+    THROW_VR_EXCEPTION_IF(!hasRobotNode(node),
+                          "Robot <" + getName() + ">: setJointValue with a node of another robot");
     node->setJointValue(value);
 }
 
 void Robot::setJointValue(const std::string& nodeName, float value)
 {
     const NodeIndex n = model_->findNode(nodeName);
-    THROW_VR_EXCEPTION_IF(n == kNoIndex, "Robot <" + getName() + "> has no node <" + nodeName + ">");
+    THROW_VR_EXCEPTION_IF(n == kNoIndex,
+                          "Robot <" + getName() + "> has no node <" + nodeName + ">");
     simox::model::setJointValue(*model_, data_, n, value);
 }
 
@@ -297,7 +299,8 @@ void Robot::setJointValues(const std::map<std::string, float>& values)
     for (const auto& [name, value] : values)
     {
         const NodeIndex n = model_->findNode(name);
-        THROW_VR_EXCEPTION_IF(n == kNoIndex, "Robot <" + getName() + "> has no node <" + name + ">");
+        THROW_VR_EXCEPTION_IF(n == kNoIndex,
+                              "Robot <" + getName() + "> has no node <" + name + ">");
         q[static_cast<Eigen::Index>(nodes.size())] = value;
         nodes.push_back(n);
     }
@@ -310,7 +313,9 @@ void Robot::setJointValues(const std::map<RobotNodePtr, float>& values)
     Eigen::VectorXd q(static_cast<Eigen::Index>(values.size()));
     for (const auto& [node, value] : values)
     {
-        THROW_VR_EXCEPTION_IF(!hasRobotNode(node), "Robot <" + getName() + ">: setJointValues with a node of another robot");
+        THROW_VR_EXCEPTION_IF(!hasRobotNode(node),
+                              "Robot <" + getName() +
+                                  ">: setJointValues with a node of another robot");
         q[static_cast<Eigen::Index>(nodes.size())] = value;
         nodes.push_back(node->getIndex());
     }
@@ -332,13 +337,17 @@ void Robot::setGlobalPose(const Eigen::Matrix4f& pose)
     simox::model::setBasePose(*model_, data_, simox::math::fromMatrix4f(pose));
 }
 
-void Robot::setGlobalPoseForRobotNode(const RobotNodePtr& node, const Eigen::Matrix4f& globalPoseNode)
+void Robot::setGlobalPoseForRobotNode(const RobotNodePtr& node,
+                                      const Eigen::Matrix4f& globalPoseNode)
 {
-    THROW_VR_EXCEPTION_IF(!hasRobotNode(node), "Robot <" + getName() + ">: setGlobalPoseForRobotNode with a node of another robot");
+    THROW_VR_EXCEPTION_IF(!hasRobotNode(node),
+                          "Robot <" + getName() +
+                              ">: setGlobalPoseForRobotNode with a node of another robot");
     // node = base * R  =>  base' = target * R^-1 = target * node^-1 * base
     const simox::Pose& nodePose = data_.globalPose(node->getIndex());
     simox::model::setBasePose(*model_, data_,
-                              simox::math::fromMatrix4f(globalPoseNode) * nodePose.inverse() * data_.basePose);
+                              simox::math::fromMatrix4f(globalPoseNode) * nodePose.inverse() *
+                                  data_.basePose);
 }
 
 float Robot::getMass() const

@@ -2,10 +2,9 @@
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotConfig.h>
 #include <VirtualRobot/VirtualRobotException.h>
-#include <simox/model/kinematics.hpp>
-
 #include <algorithm>
 #include <iostream>
+#include <simox/model/kinematics.hpp>
 #include <sstream>
 
 namespace VirtualRobot
@@ -39,7 +38,8 @@ bool RobotConfig::setConfig(const std::string& nodeName, float value)
     const RobotPtr robot = robot_.lock();
     if (!robot || !robot->hasRobotNode(nodeName))
         return false;
-    auto it = std::find_if(values_.begin(), values_.end(), [&](const auto& e) { return e.first == nodeName; });
+    auto it = std::find_if(values_.begin(), values_.end(),
+                           [&](const auto& e) { return e.first == nodeName; });
     if (it == values_.end())
         values_.emplace_back(nodeName, value);
     else
@@ -54,7 +54,8 @@ bool RobotConfig::setConfig(const RobotNodePtr& node, float value)
 
 bool RobotConfig::hasConfig(const std::string& nodeName) const
 {
-    return std::any_of(values_.begin(), values_.end(), [&](const auto& e) { return e.first == nodeName; });
+    return std::any_of(values_.begin(), values_.end(),
+                       [&](const auto& e) { return e.first == nodeName; });
 }
 
 float RobotConfig::getConfig(const std::string& nodeName) const
@@ -62,7 +63,8 @@ float RobotConfig::getConfig(const std::string& nodeName) const
     for (const auto& [name, value] : values_)
         if (name == nodeName)
             return value;
-    throw VirtualRobotException("RobotConfig <" + name_ + "> has no value for node <" + nodeName + ">");
+    throw VirtualRobotException("RobotConfig <" + name_ + "> has no value for node <" + nodeName +
+                                ">");
 }
 
 std::vector<std::string> RobotConfig::getNodeNames() const
@@ -128,7 +130,8 @@ RobotConfigPtr RobotConfig::clone(const RobotPtr& newRobot) const
 }
 
 std::string RobotConfig::createXMLString(const std::map<std::string, float>& values,
-                                         const std::string& name, const std::string& tcpName, int tabs)
+                                         const std::string& name, const std::string& tcpName,
+                                         int tabs)
 {
     const std::string t(static_cast<std::size_t>(std::max(tabs, 0)), '\t');
     std::ostringstream s;

@@ -4,10 +4,9 @@
 #include <VirtualRobot/RobotConfig.h>
 #include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/VirtualRobotException.h>
-#include <simox/model/kinematics.hpp>
-
 #include <algorithm>
 #include <iostream>
+#include <simox/model/kinematics.hpp>
 #include <sstream>
 
 namespace VirtualRobot
@@ -24,7 +23,8 @@ NodeIndex resolve(const simox::model::RobotModel& model, const std::string& setN
 {
     const NodeIndex n = model.findNode(nodeName);
     THROW_VR_EXCEPTION_IF(n == kNoIndex, "RobotNodeSet <" + setName + "> names node <" + nodeName +
-                                             ">, which is not present in robot <" + model.name() + ">");
+                                             ">, which is not present in robot <" + model.name() +
+                                             ">");
     return n;
 }
 
@@ -41,7 +41,8 @@ RobotNodeSetPtr RobotNodeSet::createRobotNodeSet(const RobotPtr& robot, const st
     spec.name = name;
     for (const std::string& n : nodeNames)
         spec.nodes.push_back(resolve(model, name, n));
-    spec.kinematicRoot = kinematicRootName.empty() ? model.root() : resolve(model, name, kinematicRootName);
+    spec.kinematicRoot =
+        kinematicRootName.empty() ? model.root() : resolve(model, name, kinematicRootName);
     spec.tcp = !tcpName.empty() ? resolve(model, name, tcpName)
                                 : (spec.nodes.empty() ? kNoIndex : spec.nodes.back());
     if (registerToRobot)
@@ -57,7 +58,8 @@ RobotNodeSetPtr RobotNodeSet::createRobotNodeSet(const RobotPtr& robot, const st
                                                  const std::string& kinematicRootName,
                                                  const std::string& tcpName, bool registerToRobot)
 {
-    return createRobotNodeSet(robot, name, std::vector<std::string>(nodeNames.begin(), nodeNames.end()),
+    return createRobotNodeSet(robot, name,
+                              std::vector<std::string>(nodeNames.begin(), nodeNames.end()),
                               kinematicRootName, tcpName, registerToRobot);
 }
 
@@ -70,8 +72,9 @@ RobotNodeSetPtr RobotNodeSet::createRobotNodeSet(const RobotPtr& robot, const st
     std::vector<std::string> names;
     for (const RobotNodePtr& n : nodes)
     {
-        THROW_VR_EXCEPTION_IF(!robot->hasRobotNode(n), "createRobotNodeSet <" + name +
-                                                           ">: a node is null or belongs to another robot");
+        THROW_VR_EXCEPTION_IF(!robot->hasRobotNode(n),
+                              "createRobotNodeSet <" + name +
+                                  ">: a node is null or belongs to another robot");
         names.push_back(n->getName());
     }
     return createRobotNodeSet(robot, name, names, kinematicRoot ? kinematicRoot->getName() : "",
@@ -87,7 +90,8 @@ RobotNodeSet::~RobotNodeSet() = default;
 
 RobotPtr RobotNodeSet::getRobot() const
 {
-    return std::const_pointer_cast<Robot>(std::static_pointer_cast<const Robot>(robot_->shared_from_this()));
+    return std::const_pointer_cast<Robot>(
+        std::static_pointer_cast<const Robot>(robot_->shared_from_this()));
 }
 
 RobotNodePtr RobotNodeSet::nodeAt(NodeIndex index) const
@@ -99,7 +103,8 @@ RobotNodePtr RobotNodeSet::getNode(int i) const
 {
     THROW_VR_EXCEPTION_IF(i < 0 || static_cast<std::size_t>(i) >= spec_.nodes.size(),
                           "RobotNodeSet <" + spec_.name + ">: index " + std::to_string(i) +
-                              " out of range, expected 0.." + std::to_string(static_cast<int>(spec_.nodes.size()) - 1));
+                              " out of range, expected 0.." +
+                              std::to_string(static_cast<int>(spec_.nodes.size()) - 1));
     return nodeAt(spec_.nodes[static_cast<std::size_t>(i)]);
 }
 
@@ -121,7 +126,8 @@ bool RobotNodeSet::hasRobotNode(const RobotNodePtr& node) const
 bool RobotNodeSet::hasRobotNode(const std::string& nodeName) const
 {
     const NodeIndex n = robot_->model().findNode(nodeName);
-    return n != kNoIndex && std::find(spec_.nodes.begin(), spec_.nodes.end(), n) != spec_.nodes.end();
+    return n != kNoIndex &&
+           std::find(spec_.nodes.begin(), spec_.nodes.end(), n) != spec_.nodes.end();
 }
 
 RobotNodePtr RobotNodeSet::getTCP() const
@@ -153,15 +159,16 @@ void RobotNodeSet::getJointValues(std::vector<float>& fillVector) const
 {
     fillVector.resize(spec_.nodes.size());
     for (std::size_t i = 0; i < spec_.nodes.size(); ++i)
-        fillVector[i] = static_cast<float>(simox::model::jointValue(robot_->model(), robot_->data(), spec_.nodes[i]));
+        fillVector[i] = static_cast<float>(
+            simox::model::jointValue(robot_->model(), robot_->data(), spec_.nodes[i]));
 }
 
 void RobotNodeSet::getJointValues(Eigen::VectorXf& fillVector) const
 {
     fillVector.resize(static_cast<Eigen::Index>(spec_.nodes.size()));
     for (std::size_t i = 0; i < spec_.nodes.size(); ++i)
-        fillVector[static_cast<Eigen::Index>(i)] =
-            static_cast<float>(simox::model::jointValue(robot_->model(), robot_->data(), spec_.nodes[i]));
+        fillVector[static_cast<Eigen::Index>(i)] = static_cast<float>(
+            simox::model::jointValue(robot_->model(), robot_->data(), spec_.nodes[i]));
 }
 
 Eigen::VectorXf RobotNodeSet::getJointValuesEigen() const
@@ -173,28 +180,33 @@ Eigen::VectorXf RobotNodeSet::getJointValuesEigen() const
 
 void RobotNodeSet::getJointValues(const RobotConfigPtr& config) const
 {
-    THROW_VR_EXCEPTION_IF(!config, "RobotNodeSet <" + spec_.name + ">: getJointValues into a null config");
+    THROW_VR_EXCEPTION_IF(!config,
+                          "RobotNodeSet <" + spec_.name + ">: getJointValues into a null config");
     for (NodeIndex n : spec_.nodes)
-        config->setConfig(robot_->model().node(n).name,
-                          static_cast<float>(simox::model::jointValue(robot_->model(), robot_->data(), n)));
+        config->setConfig(robot_->model().node(n).name, static_cast<float>(simox::model::jointValue(
+                                                            robot_->model(), robot_->data(), n)));
 }
 
 void RobotNodeSet::setJointValues(const std::vector<float>& values)
 {
-    setJointValues(Eigen::Map<const Eigen::VectorXf>(values.data(), static_cast<Eigen::Index>(values.size())));
+    setJointValues(
+        Eigen::Map<const Eigen::VectorXf>(values.data(), static_cast<Eigen::Index>(values.size())));
 }
 
 void RobotNodeSet::setJointValues(const Eigen::VectorXf& values)
 {
     THROW_VR_EXCEPTION_IF(values.size() != static_cast<Eigen::Index>(spec_.nodes.size()),
                           "RobotNodeSet <" + spec_.name + ">: setJointValues expected " +
-                              std::to_string(spec_.nodes.size()) + " values, got " + std::to_string(values.size()));
-    simox::model::setJointValues(robot_->model(), robot_->data(), spec_.nodes, values.cast<double>());
+                              std::to_string(spec_.nodes.size()) + " values, got " +
+                              std::to_string(values.size()));
+    simox::model::setJointValues(robot_->model(), robot_->data(), spec_.nodes,
+                                 values.cast<double>());
 }
 
 void RobotNodeSet::setJointValues(const RobotConfigPtr& config)
 {
-    THROW_VR_EXCEPTION_IF(!config, "RobotNodeSet <" + spec_.name + ">: setJointValues from a null config");
+    THROW_VR_EXCEPTION_IF(!config,
+                          "RobotNodeSet <" + spec_.name + ">: setJointValues from a null config");
     std::vector<NodeIndex> nodes;
     std::vector<double> values;
     for (NodeIndex n : spec_.nodes)
@@ -205,8 +217,9 @@ void RobotNodeSet::setJointValues(const RobotConfigPtr& config)
         nodes.push_back(n);
         values.push_back(config->getConfig(name));
     }
-    simox::model::setJointValues(robot_->model(), robot_->data(), nodes,
-                                 Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
+    simox::model::setJointValues(
+        robot_->model(), robot_->data(), nodes,
+        Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
 }
 
 void RobotNodeSet::getJointLimits(Eigen::VectorXf& lo, Eigen::VectorXf& hi) const
@@ -224,14 +237,16 @@ void RobotNodeSet::getJointLimits(Eigen::VectorXf& lo, Eigen::VectorXf& hi) cons
 
 bool RobotNodeSet::checkJointLimits(const std::vector<float>& values) const
 {
-    return checkJointLimits(Eigen::Map<const Eigen::VectorXf>(values.data(), static_cast<Eigen::Index>(values.size())));
+    return checkJointLimits(
+        Eigen::Map<const Eigen::VectorXf>(values.data(), static_cast<Eigen::Index>(values.size())));
 }
 
 bool RobotNodeSet::checkJointLimits(const Eigen::VectorXf& values) const
 {
     THROW_VR_EXCEPTION_IF(values.size() != static_cast<Eigen::Index>(spec_.nodes.size()),
                           "RobotNodeSet <" + spec_.name + ">: checkJointLimits expected " +
-                              std::to_string(spec_.nodes.size()) + " values, got " + std::to_string(values.size()));
+                              std::to_string(spec_.nodes.size()) + " values, got " +
+                              std::to_string(values.size()));
     for (std::size_t i = 0; i < spec_.nodes.size(); ++i)
     {
         const RobotNodePtr node = nodeAt(spec_.nodes[i]);

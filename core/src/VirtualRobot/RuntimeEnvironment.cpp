@@ -1,5 +1,4 @@
 #include <VirtualRobot/RuntimeEnvironment.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -48,7 +47,8 @@ bool addDataPathLocked(State& s, const std::string& path, bool quiet)
     if (path.empty() || !fs::is_directory(path, ec))
     {
         if (!quiet)
-            std::cerr << "RuntimeEnvironment: data path <" << path << "> is not a directory, ignored\n";
+            std::cerr << "RuntimeEnvironment: data path <" << path
+                      << "> is not a directory, ignored\n";
         return false;
     }
     const std::string p = normalised(path);

@@ -7,7 +7,6 @@
 #include <VirtualRobot/SceneObjectSet.h>
 #include <VirtualRobot/Trajectory.h>
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <algorithm>
 #include <iostream>
 #include <sstream>
@@ -61,7 +60,8 @@ bool Scene::removeRobot(const RobotPtr& robot)
                                        [&](const auto& e) { return e.first == robot; }),
                         robotConfigs_.end());
     trajectories_.erase(std::remove_if(trajectories_.begin(), trajectories_.end(),
-                                       [&](const TrajectoryPtr& t) { return t->getRobotNodeSet()->getRobot() == robot; }),
+                                       [&](const TrajectoryPtr& t)
+                                       { return t->getRobotNodeSet()->getRobot() == robot; }),
                         trajectories_.end());
     return eraseItem(robots_, robot);
 }
@@ -89,7 +89,8 @@ RobotPtr Scene::getRobot(const std::string& name) const
 void Scene::addRobotConfig(const RobotPtr& robot, const RobotConfigPtr& config)
 {
     THROW_VR_EXCEPTION_IF(!robot || !config, "Scene <" + name_ + ">: addRobotConfig with null");
-    auto it = std::find_if(robotConfigs_.begin(), robotConfigs_.end(), [&](const auto& e) { return e.first == robot; });
+    auto it = std::find_if(robotConfigs_.begin(), robotConfigs_.end(),
+                           [&](const auto& e) { return e.first == robot; });
     if (it == robotConfigs_.end())
     {
         robotConfigs_.emplace_back(robot, std::vector<RobotConfigPtr>{config});
@@ -206,9 +207,9 @@ std::vector<TrajectoryPtr> Scene::getTrajectories(const std::string& robotName) 
 std::string Scene::toString() const
 {
     std::ostringstream s;
-    s << "Scene <" << name_ << ">: " << robots_.size() << " robots, " << obstacles_.size() << " obstacles, "
-      << manipulationObjects_.size() << " manipulation objects, " << sceneObjectSets_.size()
-      << " object sets, " << trajectories_.size() << " trajectories\n";
+    s << "Scene <" << name_ << ">: " << robots_.size() << " robots, " << obstacles_.size()
+      << " obstacles, " << manipulationObjects_.size() << " manipulation objects, "
+      << sceneObjectSets_.size() << " object sets, " << trajectories_.size() << " trajectories\n";
     for (const RobotPtr& r : robots_)
     {
         s << "  robot <" << r->getName() << "> (" << r->getType() << ")";

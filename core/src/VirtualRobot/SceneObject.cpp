@@ -1,9 +1,8 @@
 #include <VirtualRobot/CollisionDetection/CollisionModel.h>
 #include <VirtualRobot/SceneObject.h>
 #include <VirtualRobot/Visualization/VisualizationNode.h>
-#include <simox/math/pose.hpp>
-
 #include <iostream>
+#include <simox/math/pose.hpp>
 #include <sstream>
 
 namespace VirtualRobot

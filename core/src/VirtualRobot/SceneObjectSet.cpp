@@ -2,7 +2,6 @@
 #include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/SceneObject.h>
 #include <VirtualRobot/SceneObjectSet.h>
-
 #include <algorithm>
 #include <sstream>
 

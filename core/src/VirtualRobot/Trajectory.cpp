@@ -2,7 +2,6 @@
 #include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/Trajectory.h>
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <algorithm>
 #include <sstream>
 
@@ -23,16 +22,17 @@ std::string Trajectory::getRobotName() const
 void Trajectory::addPoint(const Eigen::VectorXf& point)
 {
     THROW_VR_EXCEPTION_IF(point.size() != static_cast<Eigen::Index>(dimension_),
-                          "Trajectory <" + name_ + ">: addPoint expected " + std::to_string(dimension_) +
-                              " values, got " + std::to_string(point.size()));
+                          "Trajectory <" + name_ + ">: addPoint expected " +
+                              std::to_string(dimension_) + " values, got " +
+                              std::to_string(point.size()));
     points_.push_back(point);
 }
 
 const Eigen::VectorXf& Trajectory::getPoint(unsigned int i) const
 {
-    THROW_VR_EXCEPTION_IF(i >= points_.size(), "Trajectory <" + name_ + ">: point " + std::to_string(i) +
-                                                   " out of range (" + std::to_string(points_.size()) +
-                                                   " points)");
+    THROW_VR_EXCEPTION_IF(i >= points_.size(), "Trajectory <" + name_ + ">: point " +
+                                                   std::to_string(i) + " out of range (" +
+                                                   std::to_string(points_.size()) + " points)");
     return points_[i];
 }
 
@@ -69,8 +69,8 @@ std::string Trajectory::toXML(int tabs) const
     const std::string t(static_cast<std::size_t>(std::max(tabs, 0)), '\t');
     std::ostringstream s;
     s.precision(9);
-    s << t << "<Trajectory Robot='" << rns_->getRobot()->getType() << "' RobotNodeSet='" << rns_->getName()
-      << "' name='" << name_ << "' dim='" << dimension_ << "'>\n";
+    s << t << "<Trajectory Robot='" << rns_->getRobot()->getType() << "' RobotNodeSet='"
+      << rns_->getName() << "' name='" << name_ << "' dim='" << dimension_ << "'>\n";
     for (std::size_t i = 0; i < points_.size(); ++i)
     {
         s << t << "\t<Point id='" << i << "'>\n";

@@ -1,13 +1,11 @@
 #pragma once
 
-#include <VirtualRobot/VirtualRobot.h>
-#include <simox/core/export.hpp>
-#include <simox/geometry/tri_mesh.hpp>
-
 #include <Eigen/Core>
-
+#include <VirtualRobot/VirtualRobot.h>
 #include <cstdint>
 #include <memory>
+#include <simox/core/export.hpp>
+#include <simox/geometry/tri_mesh.hpp>
 #include <string>
 
 namespace VirtualRobot
@@ -20,7 +18,7 @@ namespace VirtualRobot
 /// was given. Collision checking itself lives in CollisionChecker (collision issue).
 class SIMOX_CORE_EXPORT CollisionModel
 {
-public:
+  public:
     explicit CollisionModel(std::shared_ptr<const simox::geometry::TriMesh> mesh,
                             std::string name = "");
     ~CollisionModel();
@@ -49,7 +47,7 @@ public:
     void detach(const Eigen::Matrix4f& lastPose);
     const SceneObject* getOwner() const { return owner_; }
 
-private:
+  private:
     std::shared_ptr<const simox::geometry::TriMesh> mesh_;
     std::string name_;
     const SceneObject* owner_ = nullptr;

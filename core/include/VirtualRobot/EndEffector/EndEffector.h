@@ -1,12 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <VirtualRobot/VirtualRobot.h>
+#include <memory>
 #include <simox/core/export.hpp>
 #include <simox/model/end_effector_spec.hpp>
-
-#include <Eigen/Core>
-
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,7 +18,7 @@ namespace VirtualRobot
 /// every closeActors overload throws VirtualRobotException.
 class SIMOX_CORE_EXPORT EndEffector
 {
-public:
+  public:
     /// One contact found while closing.
     struct ContactInfo
     {
@@ -82,7 +80,7 @@ public:
     std::string toString() const;
     void print() const;
 
-private:
+  private:
     friend class Robot;
     EndEffector(Robot& robot, simox::model::EndEffectorSpec spec);
     void setSpec(simox::model::EndEffectorSpec spec);

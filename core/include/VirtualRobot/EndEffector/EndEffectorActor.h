@@ -3,7 +3,6 @@
 #include <VirtualRobot/VirtualRobot.h>
 #include <simox/core/export.hpp>
 #include <simox/model/end_effector_spec.hpp>
-
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,7 +14,7 @@ namespace VirtualRobot
 /// Owned by its EndEffector (and so by the robot).
 class SIMOX_CORE_EXPORT EndEffectorActor
 {
-public:
+  public:
     /// Which collisions stop a node while closing (bit flags, <Node considerCollisions>).
     enum CollisionMode
     {
@@ -45,9 +44,12 @@ public:
     /// Moves every joint to its opening limit (lo when it closes upwards, hi otherwise).
     void open();
 
-private:
+  private:
     friend class EndEffector;
-    EndEffectorActor(Robot& robot, simox::model::ActorSpec spec) : robot_(&robot), spec_(std::move(spec)) {}
+    EndEffectorActor(Robot& robot, simox::model::ActorSpec spec)
+        : robot_(&robot), spec_(std::move(spec))
+    {
+    }
     const simox::model::ActorNodeSpec* find(const RobotNodePtr& node) const;
 
     Robot* robot_;

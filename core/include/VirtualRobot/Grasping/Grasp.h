@@ -1,11 +1,9 @@
 #pragma once
 
-#include <VirtualRobot/VirtualRobot.h>
-#include <simox/core/export.hpp>
-
 #include <Eigen/Core>
-
+#include <VirtualRobot/VirtualRobot.h>
 #include <map>
+#include <simox/core/export.hpp>
 #include <string>
 
 namespace VirtualRobot
@@ -15,7 +13,7 @@ namespace VirtualRobot
 /// frame, T = G_tcp⁻¹ · G_object (spec §7), plus how it was made and how good it is.
 class SIMOX_CORE_EXPORT Grasp
 {
-public:
+  public:
     Grasp(const std::string& name, const std::string& robotType, const std::string& eef,
           const Eigen::Matrix4f& poseInTCPCoordSystem, const std::string& creationMethod = "",
           float quality = 0.0f, const std::string& eefPreshape = "");
@@ -44,7 +42,10 @@ public:
 
     /// Hand joint values for this grasp (node name -> rad).
     const std::map<std::string, float>& getConfiguration() const { return configuration_; }
-    void setConfiguration(const std::map<std::string, float>& configuration) { configuration_ = configuration; }
+    void setConfiguration(const std::map<std::string, float>& configuration)
+    {
+        configuration_ = configuration;
+    }
 
     GraspPtr clone() const;
     /// <Grasp name quality Creation [Preshape]> with <Transform><Matrix4x4> (rows c1..c4) and an
@@ -52,7 +53,7 @@ public:
     std::string toXML(int tabs = 0) const;
     void print(bool printDecoration = true) const;
 
-private:
+  private:
     std::string name_;
     std::string robotType_;
     std::string eef_;

@@ -2,7 +2,6 @@
 
 #include <VirtualRobot/VirtualRobot.h>
 #include <simox/core/export.hpp>
-
 #include <string>
 #include <vector>
 
@@ -12,7 +11,7 @@ namespace VirtualRobot
 /// The grasps of one object for one end effector of one robot type.
 class SIMOX_CORE_EXPORT GraspSet
 {
-public:
+  public:
     GraspSet(const std::string& name, const std::string& robotType, const std::string& eef,
              const std::vector<GraspPtr>& grasps = {});
 
@@ -44,7 +43,7 @@ public:
     std::string toXML(int tabs = 0) const;
     void print() const;
 
-private:
+  private:
     std::string name_;
     std::string robotType_;
     std::string eef_;

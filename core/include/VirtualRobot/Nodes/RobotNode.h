@@ -1,13 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <VirtualRobot/SceneObject.h>
 #include <VirtualRobot/VirtualRobot.h>
 #include <simox/core/export.hpp>
 #include <simox/model/node.hpp>
 #include <simox/model/types.hpp>
-
-#include <Eigen/Core>
-
 #include <string>
 #include <vector>
 
@@ -19,7 +17,7 @@ namespace VirtualRobot
 /// RobotNodePtr keeps the robot alive.
 class SIMOX_CORE_EXPORT RobotNode : public SceneObject
 {
-public:
+  public:
     ~RobotNode() override;
 
     RobotPtr getRobot() const;
@@ -76,11 +74,11 @@ public:
 
     std::string toString() const override;
 
-protected:
+  protected:
     RobotNode(Robot& robot, simox::model::NodeIndex index);
     Robot& robot() const { return *robot_; }
 
-private:
+  private:
     friend class Robot;
     Robot* robot_;
     simox::model::NodeIndex index_;

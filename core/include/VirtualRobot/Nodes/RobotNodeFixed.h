@@ -8,7 +8,7 @@ namespace VirtualRobot
 /// A node without a joint: a fixed transform from its parent.
 class SIMOX_CORE_EXPORT RobotNodeFixed : public RobotNode
 {
-private:
+  private:
     friend class Robot;
     using RobotNode::RobotNode;
 };

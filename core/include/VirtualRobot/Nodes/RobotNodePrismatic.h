@@ -8,13 +8,13 @@ namespace VirtualRobot
 /// A node with a translational joint (values in mm).
 class SIMOX_CORE_EXPORT RobotNodePrismatic : public RobotNode
 {
-public:
+  public:
     /// The translation direction in global coordinates, or in `coordSystem`'s frame when given.
     Eigen::Vector3f getJointTranslationDirection(const SceneObjectPtr& coordSystem = {}) const;
     /// The translation direction in the joint's own frame (as written in the model).
     Eigen::Vector3f getJointTranslationDirectionJointCoordSystem() const;
 
-private:
+  private:
     friend class Robot;
     using RobotNode::RobotNode;
 };

@@ -8,13 +8,13 @@ namespace VirtualRobot
 /// A node with a rotational joint.
 class SIMOX_CORE_EXPORT RobotNodeRevolute : public RobotNode
 {
-public:
+  public:
     /// The rotation axis in global coordinates, or in `coordSystem`'s frame when given.
     Eigen::Vector3f getJointRotationAxis(const SceneObjectPtr& coordSystem = {}) const;
     /// The rotation axis in the joint's own frame (as written in the model).
     Eigen::Vector3f getJointRotationAxisInJointCoordSystem() const;
 
-private:
+  private:
     friend class Robot;
     using RobotNode::RobotNode;
 };

@@ -8,7 +8,7 @@ namespace VirtualRobot
 /// A camera sensor frame (<Sensor type='camera'>).
 class SIMOX_CORE_EXPORT CameraSensor : public Sensor
 {
-private:
+  private:
     friend class Robot;
     using Sensor::Sensor;
 };

@@ -1,9 +1,7 @@
 #pragma once
 
-#include <VirtualRobot/Sensor/Sensor.h>
-
 #include <Eigen/Core>
-
+#include <VirtualRobot/Sensor/Sensor.h>
 #include <string>
 #include <vector>
 
@@ -14,20 +12,20 @@ namespace VirtualRobot
 /// a kinematic model alone reports none.
 class SIMOX_CORE_EXPORT ContactSensor : public Sensor
 {
-public:
+  public:
     struct Contact
     {
-        std::string bodyName;        ///< what the node touches
+        std::string bodyName;                               ///< what the node touches
         Eigen::Vector3f position = Eigen::Vector3f::Zero(); ///< global, mm
         Eigen::Vector3f normal = Eigen::Vector3f::Zero();   ///< global, unit
-        float force = 0.0f;          ///< N
+        float force = 0.0f;                                 ///< N
     };
 
     const std::vector<Contact>& getContacts() const { return contacts_; }
     bool hasContact() const { return !contacts_.empty(); }
     void updateSensor(std::vector<Contact> contacts) { contacts_ = std::move(contacts); }
 
-private:
+  private:
     friend class Robot;
     using Sensor::Sensor;
     std::vector<Contact> contacts_;

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <VirtualRobot/Sensor/Sensor.h>
-
 #include <Eigen/Core>
+#include <VirtualRobot/Sensor/Sensor.h>
 
 namespace VirtualRobot
 {
@@ -11,14 +10,14 @@ namespace VirtualRobot
 /// or driver; a kinematic model alone reads zero.
 class SIMOX_CORE_EXPORT ForceTorqueSensor : public Sensor
 {
-public:
+  public:
     /// (fx fy fz tx ty tz) in the sensor frame, N and N m.
     const Eigen::Matrix<float, 6, 1>& getWrench() const { return wrench_; }
     Eigen::Vector3f getForce() const { return wrench_.head<3>(); }
     Eigen::Vector3f getTorque() const { return wrench_.tail<3>(); }
     void updateSensor(const Eigen::Matrix<float, 6, 1>& wrench) { wrench_ = wrench; }
 
-private:
+  private:
     friend class Robot;
     using Sensor::Sensor;
     Eigen::Matrix<float, 6, 1> wrench_ = Eigen::Matrix<float, 6, 1>::Zero();

@@ -8,7 +8,7 @@ namespace VirtualRobot
 /// A position sensor frame (<Sensor type='position'>).
 class SIMOX_CORE_EXPORT PositionSensor : public Sensor
 {
-private:
+  private:
     friend class Robot;
     using Sensor::Sensor;
 };

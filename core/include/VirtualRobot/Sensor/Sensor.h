@@ -1,12 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <VirtualRobot/SceneObject.h>
 #include <VirtualRobot/VirtualRobot.h>
 #include <simox/core/export.hpp>
 #include <simox/model/sensor.hpp>
-
-#include <Eigen/Core>
-
 #include <string>
 
 namespace VirtualRobot
@@ -16,7 +14,7 @@ namespace VirtualRobot
 /// Owned by the robot; a SensorPtr keeps the robot alive.
 class SIMOX_CORE_EXPORT Sensor : public SceneObject
 {
-public:
+  public:
     ~Sensor() override;
 
     /// The node the sensor hangs on.
@@ -33,7 +31,7 @@ public:
 
     std::string toString() const override;
 
-protected:
+  protected:
     friend class Robot;
     Sensor(Robot& robot, simox::model::SensorSpec spec);
 

@@ -1,9 +1,8 @@
 #pragma once
 
 #include <VirtualRobot/VirtualRobot.h>
-#include <simox/core/export.hpp>
-
 #include <memory>
+#include <simox/core/export.hpp>
 #include <vector>
 
 namespace VirtualRobot
@@ -16,7 +15,7 @@ namespace VirtualRobot
 /// `static std::shared_ptr<T> create(const std::vector<VisualizationNodePtr>& nodes)`.
 class SIMOX_CORE_EXPORT Visualization
 {
-public:
+  public:
     explicit Visualization(std::vector<VisualizationNodePtr> nodes);
     virtual ~Visualization();
 
@@ -25,7 +24,7 @@ public:
     const std::vector<VisualizationNodePtr>& getVisualizationNodes() const { return nodes_; }
     std::size_t getNumberOfNodes() const { return nodes_.size(); }
 
-protected:
+  protected:
     std::vector<VisualizationNodePtr> nodes_;
 };
 

@@ -1,13 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <VirtualRobot/VirtualRobot.h>
+#include <memory>
 #include <simox/core/export.hpp>
 #include <simox/geometry/tri_mesh.hpp>
 #include <simox/math/pose.hpp>
-
-#include <Eigen/Core>
-
-#include <memory>
 #include <string>
 
 namespace VirtualRobot
@@ -20,7 +18,7 @@ namespace VirtualRobot
 /// node (clone(), or one whose owner was destroyed) keeps the pose it was given.
 class SIMOX_CORE_EXPORT VisualizationNode
 {
-public:
+  public:
     explicit VisualizationNode(std::shared_ptr<const simox::geometry::TriMesh> mesh,
                                std::string name = "");
     ~VisualizationNode();
@@ -52,7 +50,7 @@ public:
     void detach(const Eigen::Matrix4f& lastPose);
     const SceneObject* getOwner() const { return owner_; }
 
-private:
+  private:
     std::shared_ptr<const simox::geometry::TriMesh> mesh_;
     std::string name_;
     const SceneObject* owner_ = nullptr;

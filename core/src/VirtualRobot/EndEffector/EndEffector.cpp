@@ -4,7 +4,6 @@
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotConfig.h>
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <iostream>
 #include <sstream>
 
@@ -22,7 +21,8 @@ EndEffector::~EndEffector() = default;
 
 RobotPtr EndEffector::getRobot() const
 {
-    return std::const_pointer_cast<Robot>(std::static_pointer_cast<const Robot>(robot_->shared_from_this()));
+    return std::const_pointer_cast<Robot>(
+        std::static_pointer_cast<const Robot>(robot_->shared_from_this()));
 }
 
 EndEffectorPtr EndEffector::self() const
@@ -177,8 +177,8 @@ namespace
 }
 } // namespace
 
-std::vector<EndEffector::ContactInfo> EndEffector::closeActors(const SceneObjectSetPtr& /*obstacles*/,
-                                                               float /*stepSize*/)
+std::vector<EndEffector::ContactInfo>
+EndEffector::closeActors(const SceneObjectSetPtr& /*obstacles*/, float /*stepSize*/)
 {
     closeActorsUnavailable();
 }
@@ -199,8 +199,8 @@ std::string EndEffector::toString() const
 {
     std::ostringstream s;
     s << "EndEffector <" << spec_.name << ">: base <" << getBase()->getName() << ">, tcp <"
-      << getTcpName() << ">, gcp <" << getGCP()->getName() << ">, " << actors_.size()
-      << " actors, " << spec_.statics.size() << " statics, " << spec_.preshapes.size() << " preshapes";
+      << getTcpName() << ">, gcp <" << getGCP()->getName() << ">, " << actors_.size() << " actors, "
+      << spec_.statics.size() << " statics, " << spec_.preshapes.size() << " preshapes";
     return s.str();
 }
 

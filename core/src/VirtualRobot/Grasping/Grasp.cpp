@@ -4,10 +4,9 @@
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotConfig.h>
 #include <VirtualRobot/VirtualRobotException.h>
-#include <simox/math/pose.hpp>
-
 #include <algorithm>
 #include <iostream>
+#include <simox/math/pose.hpp>
 #include <sstream>
 
 namespace VirtualRobot
@@ -36,17 +35,19 @@ Eigen::Matrix4f Grasp::getObjectTargetPoseGlobal(const Eigen::Matrix4f& tcpPose)
 Eigen::Matrix4f Grasp::getTargetPoseGlobal(const RobotPtr& robot) const
 {
     THROW_VR_EXCEPTION_IF(!robot, "Grasp <" + name_ + ">: getTargetPoseGlobal with a null robot");
-    THROW_VR_EXCEPTION_IF(robot->getType() != robotType_, "Grasp <" + name_ + ">: expected a robot of type <" +
-                                                              robotType_ + ">, got <" + robot->getType() + ">");
+    THROW_VR_EXCEPTION_IF(robot->getType() != robotType_,
+                          "Grasp <" + name_ + ">: expected a robot of type <" + robotType_ +
+                              ">, got <" + robot->getType() + ">");
     const EndEffectorPtr eef = robot->getEndEffector(eef_);
-    THROW_VR_EXCEPTION_IF(!eef, "Grasp <" + name_ + ">: robot <" + robot->getName() + "> has no end effector <" +
-                                    eef_ + ">");
+    THROW_VR_EXCEPTION_IF(!eef, "Grasp <" + name_ + ">: robot <" + robot->getName() +
+                                    "> has no end effector <" + eef_ + ">");
     return getObjectTargetPoseGlobal(eef->getTcp()->getGlobalPose());
 }
 
 GraspPtr Grasp::clone() const
 {
-    auto copy = std::make_shared<Grasp>(name_, robotType_, eef_, transformation_, creationMethod_, quality_, preshape_);
+    auto copy = std::make_shared<Grasp>(name_, robotType_, eef_, transformation_, creationMethod_,
+                                        quality_, preshape_);
     copy->setConfiguration(configuration_);
     return copy;
 }
@@ -56,7 +57,8 @@ std::string Grasp::toXML(int tabs) const
     const std::string t(static_cast<std::size_t>(std::max(tabs, 0)), '\t');
     std::ostringstream s;
     s.precision(9);
-    s << t << "<Grasp name='" << name_ << "' quality='" << quality_ << "' Creation='" << creationMethod_ << "'";
+    s << t << "<Grasp name='" << name_ << "' quality='" << quality_ << "' Creation='"
+      << creationMethod_ << "'";
     if (!preshape_.empty())
         s << " Preshape='" << preshape_ << "'";
     s << ">\n";
@@ -78,8 +80,8 @@ std::string Grasp::toXML(int tabs) const
 void Grasp::print(bool printDecoration) const
 {
     if (printDecoration)
-        std::cout << "**** Grasp ****\n * Robot type: " << robotType_ << "\n * End effector: " << eef_
-                  << "\n * Preshape: " << preshape_ << '\n';
+        std::cout << "**** Grasp ****\n * Robot type: " << robotType_
+                  << "\n * End effector: " << eef_ << "\n * Preshape: " << preshape_ << '\n';
     std::cout << " * Name: " << name_ << "\n * Creation method: " << creationMethod_
               << "\n * Quality: " << quality_ << "\n * Pose in TCP frame:\n"
               << transformation_ << '\n';

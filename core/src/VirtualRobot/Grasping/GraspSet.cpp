@@ -1,7 +1,6 @@
 #include <VirtualRobot/Grasping/Grasp.h>
 #include <VirtualRobot/Grasping/GraspSet.h>
 #include <VirtualRobot/VirtualRobotException.h>
-
 #include <algorithm>
 #include <iostream>
 #include <sstream>
@@ -26,11 +25,11 @@ void GraspSet::addGrasp(const GraspPtr& grasp)
 {
     THROW_VR_EXCEPTION_IF(!grasp, "GraspSet <" + name_ + ">: addGrasp with a null grasp");
     THROW_VR_EXCEPTION_IF(!isCompatibleGrasp(grasp),
-                          "GraspSet <" + name_ + ">: expected a grasp for robot type <" + robotType_ +
-                              "> and end effector <" + eef_ + ">, got <" + grasp->getRobotType() + "> and <" +
-                              grasp->getEefName() + ">");
-    THROW_VR_EXCEPTION_IF(hasGrasp(grasp->getName()),
-                          "GraspSet <" + name_ + ">: a grasp named <" + grasp->getName() + "> already exists");
+                          "GraspSet <" + name_ + ">: expected a grasp for robot type <" +
+                              robotType_ + "> and end effector <" + eef_ + ">, got <" +
+                              grasp->getRobotType() + "> and <" + grasp->getEefName() + ">");
+    THROW_VR_EXCEPTION_IF(hasGrasp(grasp->getName()), "GraspSet <" + name_ + ">: a grasp named <" +
+                                                          grasp->getName() + "> already exists");
     grasps_.push_back(grasp);
 }
 
@@ -64,9 +63,9 @@ bool GraspSet::removeGrasp(const GraspPtr& grasp)
 
 GraspPtr GraspSet::getGrasp(unsigned int i) const
 {
-    THROW_VR_EXCEPTION_IF(i >= grasps_.size(), "GraspSet <" + name_ + ">: grasp index " + std::to_string(i) +
-                                                   " out of range (" + std::to_string(grasps_.size()) +
-                                                   " grasps)");
+    THROW_VR_EXCEPTION_IF(i >= grasps_.size(), "GraspSet <" + name_ + ">: grasp index " +
+                                                   std::to_string(i) + " out of range (" +
+                                                   std::to_string(grasps_.size()) + " grasps)");
     return grasps_[i];
 }
 
@@ -90,7 +89,8 @@ std::string GraspSet::toXML(int tabs) const
 {
     const std::string t(static_cast<std::size_t>(std::max(tabs, 0)), '\t');
     std::ostringstream s;
-    s << t << "<GraspSet name='" << name_ << "' RobotType='" << robotType_ << "' EndEffector='" << eef_ << "'>\n";
+    s << t << "<GraspSet name='" << name_ << "' RobotType='" << robotType_ << "' EndEffector='"
+      << eef_ << "'>\n";
     for (const GraspPtr& g : grasps_)
         s << g->toXML(tabs + 1);
     s << t << "</GraspSet>\n";
@@ -99,8 +99,8 @@ std::string GraspSet::toXML(int tabs) const
 
 void GraspSet::print() const
 {
-    std::cout << "**** GraspSet <" << name_ << "> robot type <" << robotType_ << ">, end effector <" << eef_
-              << ">, " << grasps_.size() << " grasps\n";
+    std::cout << "**** GraspSet <" << name_ << "> robot type <" << robotType_ << ">, end effector <"
+              << eef_ << ">, " << grasps_.size() << " grasps\n";
     for (const GraspPtr& g : grasps_)
         g->print(false);
 }

@@ -2,10 +2,9 @@
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/Sensor/Sensor.h>
 #include <VirtualRobot/VirtualRobotException.h>
+#include <functional>
 #include <simox/math/pose.hpp>
 #include <simox/model/kinematics.hpp>
-
-#include <functional>
 #include <sstream>
 
 namespace VirtualRobot
@@ -146,14 +145,17 @@ float RobotNode::getJointLimitHi() const
 
 void RobotNode::setJointLimits(float lo, float hi)
 {
-    THROW_VR_EXCEPTION_IF(!(lo <= hi), "RobotNode <" + getName() + ">: setJointLimits expected lo <= hi, got " +
+    THROW_VR_EXCEPTION_IF(!(lo <= hi), "RobotNode <" + getName() +
+                                           ">: setJointLimits expected lo <= hi, got " +
                                            std::to_string(lo) + " > " + std::to_string(hi));
     if (!isJoint())
         return;
-    robot_->setModel(withJointEdited(robot_->model(), index_, [&](simox::model::Joint& j) {
-        j.limits.lo = lo;
-        j.limits.hi = hi;
-    }));
+    robot_->setModel(withJointEdited(robot_->model(), index_,
+                                     [&](simox::model::Joint& j)
+                                     {
+                                         j.limits.lo = lo;
+                                         j.limits.hi = hi;
+                                     }));
     setJointValue(getJointValue()); // re-applies the new limits
 }
 
@@ -166,8 +168,8 @@ void RobotNode::setLimitless(bool limitless)
 {
     if (!isJoint() || limitless == isLimitless())
         return;
-    robot_->setModel(withJointEdited(robot_->model(), index_,
-                                     [&](simox::model::Joint& j) { j.limits.limitless = limitless; }));
+    robot_->setModel(withJointEdited(
+        robot_->model(), index_, [&](simox::model::Joint& j) { j.limits.limitless = limitless; }));
 }
 
 bool RobotNode::checkJointLimits(float value) const
@@ -266,7 +268,8 @@ std::string RobotNode::toString() const
     s << "RobotNode <" << getName() << "> " << simox::model::toString(n.joint.type);
     if (isJoint())
     {
-        s << " q=" << getJointValue() << " limits [" << n.joint.limits.lo << ", " << n.joint.limits.hi << "]";
+        s << " q=" << getJointValue() << " limits [" << n.joint.limits.lo << ", "
+          << n.joint.limits.hi << "]";
         if (n.joint.limits.limitless)
             s << " limitless";
     }

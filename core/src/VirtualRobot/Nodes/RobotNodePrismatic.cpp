@@ -3,7 +3,8 @@
 namespace VirtualRobot
 {
 
-Eigen::Vector3f RobotNodePrismatic::getJointTranslationDirection(const SceneObjectPtr& coordSystem) const
+Eigen::Vector3f
+RobotNodePrismatic::getJointTranslationDirection(const SceneObjectPtr& coordSystem) const
 {
     // A translation does not rotate the frame: the node frame holds the direction unchanged.
     const Eigen::Vector3f global =

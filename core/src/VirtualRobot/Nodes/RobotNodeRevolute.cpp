@@ -6,7 +6,8 @@ namespace VirtualRobot
 Eigen::Vector3f RobotNodeRevolute::getJointRotationAxis(const SceneObjectPtr& coordSystem) const
 {
     // The rotation leaves its axis fixed, so the node frame (after the motion) holds it unchanged.
-    const Eigen::Vector3f global = getGlobalPose().block<3, 3>(0, 0) * getJointRotationAxisInJointCoordSystem();
+    const Eigen::Vector3f global =
+        getGlobalPose().block<3, 3>(0, 0) * getJointRotationAxisInJointCoordSystem();
     if (!coordSystem)
         return global;
     return coordSystem->getGlobalPose().block<3, 3>(0, 0).transpose() * global;

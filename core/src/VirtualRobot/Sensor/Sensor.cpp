@@ -4,7 +4,6 @@
 #include <VirtualRobot/VirtualRobotException.h>
 #include <VirtualRobot/Visualization/VisualizationNode.h>
 #include <simox/math/pose.hpp>
-
 #include <sstream>
 
 namespace VirtualRobot
