@@ -5,6 +5,8 @@
 
 #include <VirtualRobot/VirtualRobotException.h>
 
+#include <simox/plugin/config.hpp>
+
 #include <fstream>
 
 namespace
@@ -267,4 +269,25 @@ TEST(RobotIoErrors, MissingMeshWarnsNamingNodeAndFileUnlessStrict)
     EXPECT_THROW(VirtualRobot::RobotIO::loadRobotModel(file, strict), VirtualRobotException);
 }
 
+} // namespace
+
+namespace
+{
+TEST(RobotIoErrors, StrictMeshLoadingIsAConfigKey)
+{
+    simox::plugin::Config config;
+    config.mergeText("[mesh-loader]\nstrict = true\n", "strict.toml");
+    ASSERT_NE(config.find("mesh-loader.strict"), nullptr);
+    EXPECT_TRUE(std::get<bool>(config.find("mesh-loader.strict")->value));
+    try
+    {
+        config.mergeText("[mesh-loader]\n\nstrict = \"yes\"\n", "bad.toml");
+        ADD_FAILURE() << "no exception";
+    }
+    catch (const VirtualRobotException& e)
+    {
+        EXPECT_EQ(std::string(e.what()).rfind("bad.toml:3: mesh-loader.strict: expected a boolean", 0), 0u)
+            << e.what();
+    }
+}
 } // namespace

@@ -165,6 +165,16 @@ void Config::mergeText(const std::string& text, const std::string& sourceName)
                 entries[name + ".backend"] = {backend->get(), optionOrigin};
                 continue;
             }
+            if (name == "mesh-loader" && option == "strict")
+            {
+                // A mesh that cannot be loaded fails the robot/object load instead of warning.
+                const auto* strict = optionNode.as_boolean();
+                if (strict == nullptr)
+                    fail(optionOrigin, "mesh-loader.strict: expected a boolean, got " +
+                                           std::string(typeName(optionNode)));
+                entries["mesh-loader.strict"] = {OptionValue(strict->get()), optionOrigin};
+                continue;
+            }
             const toml::table* backendOptions = optionNode.as_table();
             if (backendOptions == nullptr)
                 fail(optionOrigin, name + "." + option + ": expected 'backend' or a [" + name +

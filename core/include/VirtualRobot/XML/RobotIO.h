@@ -34,7 +34,8 @@ public:
     struct LoadOptions
     {
         RobotDescription description = eFull;
-        /// A mesh that cannot be loaded is an error instead of a warning.
+        /// A mesh that cannot be loaded is an error instead of a warning. The manual's calls
+        /// (loadRobot(file), loadRobotModel(file)) take it from the config: [mesh-loader] strict.
         bool strict = false;
         /// Where warnings go; empty means stderr.
         simox::WarningSink warnings;

@@ -36,7 +36,9 @@ std::shared_ptr<const simox::model::RobotModel> RobotIO::loadRobotModel(const st
 
 std::shared_ptr<const simox::model::RobotModel> RobotIO::loadRobotModel(const std::string& filename)
 {
-    return loadRobotModel(filename, LoadOptions());
+    LoadOptions options;
+    options.strict = xmlio::defaultStrictMeshLoading();
+    return loadRobotModel(filename, options);
 }
 
 RobotPtr RobotIO::loadRobot(const std::string& filename, const LoadOptions& options)
@@ -48,6 +50,7 @@ RobotPtr RobotIO::loadRobot(const std::string& filename, RobotDescription loadMo
 {
     LoadOptions options;
     options.description = loadMode;
+    options.strict = xmlio::defaultStrictMeshLoading();
     return loadRobot(filename, options);
 }
 
@@ -56,6 +59,7 @@ RobotPtr RobotIO::createRobotFromString(const std::string& xml, const std::strin
 {
     LoadOptions options;
     options.description = loadMode;
+    options.strict = xmlio::defaultStrictMeshLoading();
     const simox::xml::Document document = simox::xml::Document::parse(xml, "<string>");
     xmlio::RobotReader reader(options, sinkOf(options));
     return Robot::create(reader.read(document, basePath, ""));

@@ -11,27 +11,42 @@
 
 namespace VirtualRobot::xmlio
 {
-
-const simox::geometry::MeshLoaderSet& defaultMeshLoaders()
+namespace
 {
-    // Built once, then only read: the manual's one-argument loadRobot() needs some default, and
-    // the loaders are stateless. Callers that want control pass LoadOptions::meshLoaders.
-    static const simox::geometry::MeshLoaderSet loaders = [] {
+struct DefaultLoadSettings
+{
+    simox::geometry::MeshLoaderSet loaders;
+    bool strict = false;
+};
+
+// Built once, then only read: the manual's one-argument loadRobot() needs some default, and the
+// loaders are stateless. Callers that want control pass RobotIO::LoadOptions.
+const DefaultLoadSettings& defaultLoadSettings()
+{
+    static const DefaultLoadSettings settings = [] {
+        DefaultLoadSettings s;
         try
         {
             const simox::plugin::Config config =
                 simox::plugin::loadConfig(simox::plugin::ConfigSearch::fromEnvironment());
+            if (const simox::plugin::ConfigEntry* strict = config.find("mesh-loader.strict"))
+                s.strict = std::get<bool>(strict->value);
             simox::plugin::PluginRegistry registry = simox::plugin::discoverPlugins(config);
-            return simox::geometry::MeshLoaderSet::withPlugins(registry);
+            s.loaders = simox::geometry::MeshLoaderSet::withPlugins(registry);
         }
         catch (const VirtualRobotException& e)
         {
             // A broken config must not make robots unloadable: fall back to the built-ins.
             std::cerr << "simox: warning: mesh loader plugins not available: " << e.what() << '\n';
-            return simox::geometry::MeshLoaderSet();
         }
+        return s;
     }();
-    return loaders;
+    return settings;
 }
+} // namespace
+
+const simox::geometry::MeshLoaderSet& defaultMeshLoaders() { return defaultLoadSettings().loaders; }
+
+bool defaultStrictMeshLoading() { return defaultLoadSettings().strict; }
 
 } // namespace VirtualRobot::xmlio

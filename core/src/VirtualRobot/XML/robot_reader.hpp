@@ -50,6 +50,8 @@ private:
 
 /// The mesh loaders the manual's default calls use: built-ins plus default-location plugins.
 const simox::geometry::MeshLoaderSet& defaultMeshLoaders();
+/// The config's `[mesh-loader] strict` (false when not set).
+bool defaultStrictMeshLoading();
 
 /// Loads the mesh of a GeometrySpec (files or primitives); errors go to `onError`.
 void loadGeometrySpec(simox::model::GeometrySpec& spec, const simox::geometry::MeshLoaderSet& loaders,
