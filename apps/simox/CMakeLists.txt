@@ -3,6 +3,8 @@ find_package(nlohmann_json 3 REQUIRED)
 file(GLOB SIMOX_TOOL_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_executable(simox main.cpp command_line.cpp ${SIMOX_TOOL_COMMANDS})
 target_include_directories(simox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The demo's default scene; an installed tool is pointed at its data with --scene.
+target_compile_definitions(simox PRIVATE SIMOX_TOOL_PROJECT_DATA_DIR="${SIMOX_PROJECT_DATA_DIR}")
 target_link_libraries(simox PRIVATE Simox::core nlohmann_json::nlohmann_json)
 # bin/ -> lib/, so an install in any prefix finds its libsimox-core.
 set_target_properties(simox PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

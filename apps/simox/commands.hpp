@@ -17,6 +17,8 @@ struct Command
 int runPlugins(int argc, char** argv);
 int runConfig(int argc, char** argv);
 int runFk(int argc, char** argv);
+int runInfo(int argc, char** argv);
+int runDemo(int argc, char** argv);
 int runMesh(int argc, char** argv);
 
 } // namespace simox::tool

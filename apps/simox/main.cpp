@@ -18,6 +18,8 @@ const Command kCommands[] = {
     {"config", "show the effective configuration and where each value came from",
      simox::tool::runConfig},
     {"mesh", "mesh file: triangle/vertex counts, box in mm, loader used", simox::tool::runMesh},
+    {"demo", "the main job: the demo scene, its configurations and grasps", simox::tool::runDemo},
+    {"info", "summary of a robot, object, obstacle or scene file", simox::tool::runInfo},
     {"fk", "global pose of every node of a robot after setting joint values", simox::tool::runFk},
 };
 
