@@ -4,6 +4,7 @@
 // Shared by the IK and collision modules: extend additively.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry> // cross products in MathTools.cpp
 #include <memory>
 #include <simox/core/export.hpp>
 #include <vector>

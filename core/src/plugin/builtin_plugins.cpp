@@ -1,3 +1,5 @@
+#include <simox/collision/pqp_backend.hpp>
+#include <simox/ik/jacobian_ik_solver.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 
 namespace simox::plugin
@@ -10,7 +12,11 @@ namespace simox::plugin
 //     registry.addBuiltin(kPqp);
 void registerBuiltinPlugins(PluginRegistry& registry)
 {
-    static_cast<void>(registry);
+    static constexpr PluginDescriptor kPqp =
+        makeDescriptor<collision::CollisionBackend, collision::PqpBackend>(
+            "pqp", "built-in OBB-tree collision and distance (after PQP)");
+    registry.addBuiltin(kPqp);
+    static constexpr PluginDescriptor kJacobianIk = makeDescriptor<ik::IkSolverPlugin, ik::JacobianIkSolver>("jacobian", "GenericIK: damped pseudo-inverse gradient descent with random restarts"); registry.addBuiltin(kJacobianIk);
 }
 
 } // namespace simox::plugin

@@ -1,9 +1,12 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
+#include <simox/geometry/primitives.hpp>
 #include <simox/geometry/tri_mesh.hpp>
 #include <simox/plugin/guarded_call.hpp>
 #include <string>
@@ -36,6 +39,8 @@ struct CollisionRequest
     std::size_t maxContacts = 1;
     /// Whether to fill CollisionResult::contacts at all.
     bool computeContacts = false;
+    /// Objects closer than this (mm) count as colliding; 0 means surface contact only.
+    double securityMargin = 0.0;
 };
 
 struct CollisionResult
@@ -78,23 +83,30 @@ class CollisionBackend : public std::enable_shared_from_this<CollisionBackend>
     /// the plugin library, alive when the backend is owned by a std::shared_ptr.
     std::shared_ptr<const CollisionModel> createModel(const geometry::TriMesh& mesh) const
     {
-        std::shared_ptr<const CollisionModel> model = guarded([&] { return doCreateModel(mesh); });
-        std::shared_ptr<const CollisionBackend> self = weak_from_this().lock();
-        if (!self || !model)
-            return model;
-        struct Holder
-        {
-            std::shared_ptr<const CollisionBackend> backend; // destroyed last
-            std::shared_ptr<const CollisionModel> model;
-        };
-        auto holder = std::make_shared<Holder>(Holder{std::move(self), model});
-        return std::shared_ptr<const CollisionModel>(holder, model.get());
+        checkMesh(mesh);
+        return keepBackendAlive(guarded([&] { return doCreateModel(mesh); }));
+    }
+
+    /// A model of exact shapes (in the model's own frame). Backends with native primitives use
+    /// them; the default tessellates them into one mesh.
+    std::shared_ptr<const CollisionModel>
+    createModel(const std::vector<geometry::PlacedPrimitive>& primitives) const
+    {
+        for (const geometry::PlacedPrimitive& primitive : primitives)
+            geometry::validate(primitive.shape);
+        return keepBackendAlive(guarded([&] { return doCreatePrimitiveModel(primitives); }));
     }
 
     CollisionResult collide(const CollisionModel& a, const Eigen::Isometry3d& poseA,
                             const CollisionModel& b, const Eigen::Isometry3d& poseB,
                             const CollisionRequest& request) const
     {
+        checkPose(poseA, "A");
+        checkPose(poseB, "B");
+        if (!(request.securityMargin >= 0.0) || !std::isfinite(request.securityMargin))
+            throw VirtualRobot::VirtualRobotException(
+                "collision request: expected a finite security margin >= 0, got " +
+                std::to_string(request.securityMargin));
         return guarded([&] { return doCollide(a, poseA, b, poseB, request); });
     }
 
@@ -102,12 +114,19 @@ class CollisionBackend : public std::enable_shared_from_this<CollisionBackend>
                             const CollisionModel& b, const Eigen::Isometry3d& poseB,
                             const DistanceRequest& request) const
     {
+        checkPose(poseA, "A");
+        checkPose(poseB, "B");
         return guarded([&] { return doDistance(a, poseA, b, poseB, request); });
     }
 
   protected:
     virtual std::shared_ptr<const CollisionModel>
     doCreateModel(const geometry::TriMesh& mesh) const = 0;
+    virtual std::shared_ptr<const CollisionModel>
+    doCreatePrimitiveModel(const std::vector<geometry::PlacedPrimitive>& primitives) const
+    {
+        return doCreateModel(geometry::tessellate(primitives));
+    }
     virtual CollisionResult doCollide(const CollisionModel& a, const Eigen::Isometry3d& poseA,
                                       const CollisionModel& b, const Eigen::Isometry3d& poseB,
                                       const CollisionRequest& request) const = 0;
@@ -119,6 +138,44 @@ class CollisionBackend : public std::enable_shared_from_this<CollisionBackend>
     template <class Call> auto guarded(Call&& call) const -> decltype(call())
     {
         return plugin::guardedCall(kPluginKind, name(), std::forward<Call>(call));
+    }
+
+    /// Bad input is refused here, once for every backend, so none of them crashes or hangs on it.
+    static void checkPose(const Eigen::Isometry3d& pose, const char* which)
+    {
+        if (!pose.matrix().allFinite())
+            throw VirtualRobot::VirtualRobotException("collision query: the pose of object " +
+                                                      std::string(which) +
+                                                      " is not finite (NaN or infinity)");
+    }
+
+    static void checkMesh(const geometry::TriMesh& mesh)
+    {
+        for (const Eigen::Vector3f& vertex : mesh.vertices)
+            if (!vertex.allFinite())
+                throw VirtualRobot::VirtualRobotException(
+                    "collision model: the mesh has a vertex that is not finite (NaN or infinity)");
+        for (const geometry::TriMesh::Triangle& triangle : mesh.triangles)
+            for (std::uint32_t index : triangle)
+                if (index >= mesh.vertices.size())
+                    throw VirtualRobot::VirtualRobotException(
+                        "collision model: expected vertex indices below " +
+                        std::to_string(mesh.vertices.size()) + ", got " + std::to_string(index));
+    }
+
+    std::shared_ptr<const CollisionModel>
+    keepBackendAlive(std::shared_ptr<const CollisionModel> model) const
+    {
+        std::shared_ptr<const CollisionBackend> self = weak_from_this().lock();
+        if (!self || !model)
+            return model;
+        struct Holder
+        {
+            std::shared_ptr<const CollisionBackend> backend; // destroyed last
+            std::shared_ptr<const CollisionModel> model;
+        };
+        auto holder = std::make_shared<Holder>(Holder{std::move(self), model});
+        return std::shared_ptr<const CollisionModel>(holder, model.get());
     }
 };
 

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <simox/collision/collision_backend.hpp>
+#include <simox/core/export.hpp>
+
+namespace simox::collision
+{
+
+/// The built-in backend `pqp`, after Gottschalk, Lin and Manocha (OBBTree, SIGGRAPH 1996) and
+/// Larsen et al. (fast distance queries, 1999): a flat tree of oriented boxes, one triangle per
+/// leaf, built top-down by splitting along the longest axis at the mean. Overlap: separating
+/// axis test per box pair, exact triangle test at the leaves. Distance: the same tree with
+/// separating-axis distance bounds per box pair for pruning, nearer child pairs first, exact
+/// triangle distance at the leaves. Models are immutable, queries are const and lock free.
+class SIMOX_CORE_EXPORT PqpBackend : public CollisionBackend
+{
+  public:
+    std::string name() const override { return "pqp"; }
+
+  protected:
+    std::shared_ptr<const CollisionModel>
+    doCreateModel(const geometry::TriMesh& mesh) const override;
+    CollisionResult doCollide(const CollisionModel& a, const Eigen::Isometry3d& poseA,
+                              const CollisionModel& b, const Eigen::Isometry3d& poseB,
+                              const CollisionRequest& request) const override;
+    DistanceResult doDistance(const CollisionModel& a, const Eigen::Isometry3d& poseA,
+                              const CollisionModel& b, const Eigen::Isometry3d& poseB,
+                              const DistanceRequest& request) const override;
+};
+
+} // namespace simox::collision

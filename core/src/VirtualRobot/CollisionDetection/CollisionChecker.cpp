@@ -1,0 +1,313 @@
+#include <VirtualRobot/CollisionDetection/CollisionChecker.h>
+#include <VirtualRobot/CollisionDetection/CollisionModel.h>
+#include <VirtualRobot/Nodes/RobotNode.h>
+#include <VirtualRobot/RobotNodeSet.h>
+#include <VirtualRobot/SceneObject.h>
+#include <VirtualRobot/SceneObjectSet.h>
+#include <VirtualRobot/VirtualRobotException.h>
+#include <limits>
+#include <simox/collision/pqp_backend.hpp>
+#include <simox/plugin/config.hpp>
+#include <simox/plugin/plugin_discovery.hpp>
+#include <simox/plugin/plugin_registry.hpp>
+
+namespace VirtualRobot
+{
+
+namespace
+{
+
+Eigen::Isometry3d toIsometry(const Eigen::Matrix4f& pose)
+{
+    Eigen::Isometry3d result;
+    result.matrix() = pose.cast<double>();
+    return result;
+}
+
+std::shared_ptr<const simox::collision::CollisionBackend>
+createBackend(const std::string& name, const simox::plugin::Config& config)
+{
+    if (name == "pqp")
+        return std::make_shared<const simox::collision::PqpBackend>();
+    simox::plugin::PluginRegistry registry = simox::plugin::discoverPlugins(config);
+    if (!registry.contains(simox::collision::CollisionBackend::kPluginKind, name))
+    {
+        std::string found;
+        for (const std::string& n : registry.names(simox::collision::CollisionBackend::kPluginKind))
+            found += (found.empty() ? "" : ", ") + n;
+        throw VirtualRobotException("collision backend '" + name +
+                                    "' is not available (found: " + found + ")");
+    }
+    // The returned object keeps its plugin library loaded (PluginRegistry::create).
+    return registry.create<simox::collision::CollisionBackend>(name);
+}
+
+void appendModel(std::vector<CollisionModelPtr>& models, const SceneObjectPtr& object)
+{
+    if (object && object->getCollisionModel())
+        models.push_back(object->getCollisionModel());
+}
+
+} // namespace
+
+std::vector<CollisionModelPtr> collisionModelsOf(const SceneObjectSetPtr& set)
+{
+    std::vector<CollisionModelPtr> models;
+    if (set)
+        for (const SceneObjectPtr& object : set->getSceneObjects())
+            appendModel(models, object);
+    return models;
+}
+
+std::vector<CollisionModelPtr> collisionModelsOf(const RobotNodeSetPtr& set)
+{
+    std::vector<CollisionModelPtr> models;
+    if (set)
+        for (const RobotNodePtr& node : set->getAllRobotNodes())
+            appendModel(models, node);
+    return models;
+}
+
+std::vector<CollisionModelPtr> collisionModelsOf(const SceneObjectPtr& object)
+{
+    std::vector<CollisionModelPtr> models;
+    appendModel(models, object);
+    return models;
+}
+
+CollisionChecker::CollisionChecker()
+    : backend_(std::make_shared<const simox::collision::PqpBackend>())
+{
+}
+
+CollisionChecker::CollisionChecker(const std::string& backendName)
+    : backend_(createBackend(backendName, simox::plugin::Config()))
+{
+}
+
+CollisionChecker::CollisionChecker(
+    std::shared_ptr<const simox::collision::CollisionBackend> backend)
+    : backend_(std::move(backend))
+{
+    if (!backend_)
+        throw VirtualRobotException("CollisionChecker: expected a collision backend, got null");
+}
+
+CollisionChecker::~CollisionChecker() = default;
+
+CollisionCheckerPtr CollisionChecker::fromConfig(const simox::plugin::Config& config)
+{
+    const std::string name = config.backend(simox::collision::CollisionBackend::kPluginKind);
+    return std::make_shared<CollisionChecker>(createBackend(name.empty() ? "pqp" : name, config));
+}
+
+CollisionCheckerPtr CollisionChecker::getGlobalCollisionChecker()
+{
+    // The manual's one shared default; built once, thread-safe by the static's initialisation.
+    static const CollisionCheckerPtr global = fromConfig(
+        simox::plugin::loadConfig(simox::plugin::ConfigSearch::fromEnvironment()));
+    return global;
+}
+
+void CollisionChecker::setSecurityMargin(double mm)
+{
+    if (!(mm >= 0.0) || !std::isfinite(mm))
+        throw VirtualRobotException("CollisionChecker: expected a finite security margin >= 0, got " +
+                                    std::to_string(mm));
+    securityMargin_ = mm;
+}
+
+std::shared_ptr<const simox::collision::CollisionModel>
+CollisionChecker::backendModel(const std::shared_ptr<const simox::geometry::TriMesh>& mesh)
+{
+    std::lock_guard<std::mutex> lock(cacheMutex_);
+    auto found = cache_.find(mesh.get());
+    if (found != cache_.end() && !found->second.mesh.expired())
+        return found->second.model;
+    if (cache_.size() >= pruneAt_)
+    {
+        for (auto it = cache_.begin(); it != cache_.end();)
+            it = it->second.mesh.expired() ? cache_.erase(it) : std::next(it);
+        pruneAt_ = std::max<std::size_t>(64, 2 * cache_.size());
+    }
+    // Built under the lock: a model is built once per checker, and builds are rare.
+    std::shared_ptr<const simox::collision::CollisionModel> model = backend_->createModel(*mesh);
+    cache_[mesh.get()] = CachedModel{mesh, model};
+    return model;
+}
+
+std::shared_ptr<const simox::collision::CollisionModel>
+CollisionChecker::getBackendModel(const CollisionModelPtr& model)
+{
+    if (!model)
+        throw VirtualRobotException("CollisionChecker: expected a collision model, got null");
+    return backendModel(model->getTriMeshModel());
+}
+
+bool CollisionChecker::checkCollision(const CollisionModelPtr& model1,
+                                      const CollisionModelPtr& model2)
+{
+    const auto a = getBackendModel(model1);
+    const auto b = getBackendModel(model2);
+    simox::collision::CollisionRequest request;
+    request.securityMargin = securityMargin_;
+    return backend_
+        ->collide(*a, toIsometry(model1->getGlobalPose()), *b, toIsometry(model2->getGlobalPose()),
+                  request)
+        .collision;
+}
+
+bool CollisionChecker::checkCollision(const SceneObjectPtr& object1, const SceneObjectPtr& object2)
+{
+    if (!object1 || !object2)
+        throw VirtualRobotException("checkCollision: expected two scene objects, got null");
+    // An object without collision geometry collides with nothing.
+    if (!object1->getCollisionModel() || !object2->getCollisionModel())
+        return false;
+    return checkCollision(object1->getCollisionModel(), object2->getCollisionModel());
+}
+
+bool CollisionChecker::checkCollision(const std::vector<CollisionModelPtr>& models1,
+                                      const std::vector<CollisionModelPtr>& models2)
+{
+    for (const CollisionModelPtr& a : models1)
+        for (const CollisionModelPtr& b : models2)
+            if (a && b && a != b && checkCollision(a, b))
+                return true;
+    return false;
+}
+
+bool CollisionChecker::checkCollision(const SceneObjectSetPtr& set1, const SceneObjectSetPtr& set2)
+{
+    return checkCollision(collisionModelsOf(set1), collisionModelsOf(set2));
+}
+
+bool CollisionChecker::checkCollision(const RobotNodeSetPtr& set1, const RobotNodeSetPtr& set2)
+{
+    return checkCollision(collisionModelsOf(set1), collisionModelsOf(set2));
+}
+
+bool CollisionChecker::checkCollision(const RobotNodeSetPtr& set, const SceneObjectSetPtr& objects)
+{
+    return checkCollision(collisionModelsOf(set), collisionModelsOf(objects));
+}
+
+bool CollisionChecker::checkCollision(const SceneObjectPtr& object,
+                                      const SceneObjectSetPtr& objects)
+{
+    return checkCollision(collisionModelsOf(object), collisionModelsOf(objects));
+}
+
+bool CollisionChecker::checkCollision(const SceneObjectPtr& object, const RobotNodeSetPtr& set)
+{
+    return checkCollision(collisionModelsOf(object), collisionModelsOf(set));
+}
+
+float CollisionChecker::calculateDistance(const CollisionModelPtr& model1,
+                                          const CollisionModelPtr& model2, Eigen::Vector3f& p1,
+                                          Eigen::Vector3f& p2)
+{
+    const auto a = getBackendModel(model1);
+    const auto b = getBackendModel(model2);
+    const simox::collision::DistanceResult result =
+        backend_->distance(*a, toIsometry(model1->getGlobalPose()), *b,
+                           toIsometry(model2->getGlobalPose()), {});
+    p1 = result.pointOnA.cast<float>();
+    p2 = result.pointOnB.cast<float>();
+    return static_cast<float>(result.distance);
+}
+
+float CollisionChecker::calculateDistance(const CollisionModelPtr& model1,
+                                          const CollisionModelPtr& model2)
+{
+    Eigen::Vector3f p1, p2;
+    return calculateDistance(model1, model2, p1, p2);
+}
+
+float CollisionChecker::calculateDistance(const SceneObjectPtr& object1,
+                                          const SceneObjectPtr& object2, Eigen::Vector3f& p1,
+                                          Eigen::Vector3f& p2)
+{
+    return calculateDistance(collisionModelsOf(object1), collisionModelsOf(object2), p1, p2);
+}
+
+float CollisionChecker::calculateDistance(const SceneObjectPtr& object1,
+                                          const SceneObjectPtr& object2)
+{
+    Eigen::Vector3f p1, p2;
+    return calculateDistance(object1, object2, p1, p2);
+}
+
+float CollisionChecker::calculateDistance(const std::vector<CollisionModelPtr>& models1,
+                                          const std::vector<CollisionModelPtr>& models2,
+                                          Eigen::Vector3f& p1, Eigen::Vector3f& p2)
+{
+    float best = std::numeric_limits<float>::infinity();
+    Eigen::Vector3f q1, q2;
+    for (const CollisionModelPtr& a : models1)
+        for (const CollisionModelPtr& b : models2)
+        {
+            if (!a || !b || a == b)
+                continue;
+            const float d = calculateDistance(a, b, q1, q2);
+            if (d < best)
+            {
+                best = d;
+                p1 = q1;
+                p2 = q2;
+            }
+        }
+    return best;
+}
+
+float CollisionChecker::calculateDistance(const std::vector<CollisionModelPtr>& models1,
+                                          const std::vector<CollisionModelPtr>& models2)
+{
+    Eigen::Vector3f p1, p2;
+    return calculateDistance(models1, models2, p1, p2);
+}
+
+float CollisionChecker::calculateDistance(const RobotNodeSetPtr& set,
+                                          const SceneObjectSetPtr& objects)
+{
+    return calculateDistance(collisionModelsOf(set), collisionModelsOf(objects));
+}
+
+float CollisionChecker::calculateDistance(const SceneObjectSetPtr& set1,
+                                          const SceneObjectSetPtr& set2)
+{
+    return calculateDistance(collisionModelsOf(set1), collisionModelsOf(set2));
+}
+
+float CollisionChecker::calculateDistance(const RobotNodeSetPtr& set1, const RobotNodeSetPtr& set2)
+{
+    return calculateDistance(collisionModelsOf(set1), collisionModelsOf(set2));
+}
+
+float CollisionChecker::calculateDistance(const SceneObjectPtr& object,
+                                          const SceneObjectSetPtr& objects)
+{
+    return calculateDistance(collisionModelsOf(object), collisionModelsOf(objects));
+}
+
+void CollisionChecker::getContacts(const MathTools::Plane& plane,
+                                   const CollisionModelPtr& colModel,
+                                   std::vector<MathTools::ContactPoint>& points, float maxDist)
+{
+    if (!colModel)
+        throw VirtualRobotException("getContacts: expected a collision model, got null");
+    const Eigen::Matrix4f pose = colModel->getGlobalPose();
+    for (const Eigen::Vector3f& vertex : colModel->getTriMeshModel()->vertices)
+    {
+        const Eigen::Vector3f global = pose.block<3, 3>(0, 0) * vertex + pose.block<3, 1>(0, 3);
+        if (MathTools::getDistancePointPlane(global, plane) <= maxDist)
+        {
+            MathTools::ContactPoint contact;
+            contact.p = global;
+            contact.n = plane.n;
+            points.push_back(contact);
+        }
+    }
+}
+
+} // namespace VirtualRobot

@@ -1,0 +1,5 @@
+# The manual's collision checker and CDManager (CollisionModel.cpp is listed by the facade's
+# core/src/VirtualRobot/sources.cmake).
+target_sources(simox-core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/CollisionChecker.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/CDManager.cpp)

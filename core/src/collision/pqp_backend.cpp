@@ -1,0 +1,311 @@
+#include "obb_tree.hpp"
+
+#include <VirtualRobot/VirtualRobotException.h>
+#include <algorithm>
+#include <cmath>
+#include <simox/collision/pqp_backend.hpp>
+#include <simox/collision/triangle_tests.hpp>
+#include <vector>
+
+namespace simox::collision
+{
+
+namespace
+{
+
+using pqp::ObbNode;
+using pqp::ObbTree;
+
+const ObbTree& asTree(const CollisionModel& model)
+{
+    const auto* tree = dynamic_cast<const ObbTree*>(&model);
+    if (tree == nullptr)
+        throw VirtualRobot::VirtualRobotException(
+            "pqp: the collision model was made by another backend");
+    return *tree;
+}
+
+/// Pose of model B's frame in model A's frame.
+struct Relative
+{
+    Eigen::Matrix3d rotation;
+    Eigen::Vector3d translation;
+
+    Relative(const Eigen::Isometry3d& poseA, const Eigen::Isometry3d& poseB)
+        : rotation(poseA.linear().transpose() * poseB.linear()),
+          translation(poseA.linear().transpose() * (poseB.translation() - poseA.translation()))
+    {
+    }
+
+    ObbTree::Triangle apply(const ObbTree::Triangle& t) const
+    {
+        return {rotation * t[0] + translation, rotation * t[1] + translation,
+                rotation * t[2] + translation};
+    }
+};
+
+/// Box b expressed in box a's frame.
+struct BoxPair
+{
+    Eigen::Matrix3d r;
+    Eigen::Vector3d t;
+    Eigen::Matrix3d absR;
+
+    BoxPair(const ObbNode& a, const ObbNode& b, const Relative& rel)
+    {
+        r.noalias() = a.axes.transpose() * (rel.rotation * b.axes);
+        t.noalias() = a.axes.transpose() * (rel.rotation * b.center + rel.translation - a.center);
+        // The epsilon keeps near-parallel edge axes from separating what touches.
+        absR = r.cwiseAbs().array() + 1e-12;
+    }
+};
+
+/// Separating axis test of Gottschalk et al.: the 3 + 3 face axes and the 9 edge-edge axes.
+bool boxesOverlap(const ObbNode& a, const ObbNode& b, const Relative& rel)
+{
+    const BoxPair p(a, b, rel);
+    const Eigen::Vector3d& ea = a.halfExtents;
+    const Eigen::Vector3d& eb = b.halfExtents;
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(p.t[i]) > ea[i] + eb.dot(p.absR.row(i)))
+            return false;
+    for (int j = 0; j < 3; ++j)
+        if (std::abs(p.t.dot(p.r.col(j))) > ea.dot(p.absR.col(j)) + eb[j])
+            return false;
+    for (int i = 0; i < 3; ++i)
+    {
+        const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+        for (int j = 0; j < 3; ++j)
+        {
+            const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            const double ra = ea[i1] * p.absR(i2, j) + ea[i2] * p.absR(i1, j);
+            const double rb = eb[j1] * p.absR(i, j2) + eb[j2] * p.absR(i, j1);
+            if (std::abs(p.t[i2] * p.r(i1, j) - p.t[i1] * p.r(i2, j)) > ra + rb)
+                return false;
+        }
+    }
+    return true;
+}
+
+/// A lower bound of the distance between two boxes: the largest gap along the 15 separating
+/// axes. Exact when the closest features are a vertex and a face or two edges.
+double boxDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative& rel)
+{
+    const BoxPair p(a, b, rel);
+    const Eigen::Vector3d& ea = a.halfExtents;
+    const Eigen::Vector3d& eb = b.halfExtents;
+    double gap = 0.0;
+    for (int i = 0; i < 3; ++i)
+        gap = std::max(gap, std::abs(p.t[i]) - ea[i] - eb.dot(p.absR.row(i)));
+    for (int j = 0; j < 3; ++j)
+        gap = std::max(gap, std::abs(p.t.dot(p.r.col(j))) - ea.dot(p.absR.col(j)) - eb[j]);
+    for (int i = 0; i < 3; ++i)
+    {
+        const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+        for (int j = 0; j < 3; ++j)
+        {
+            const double lengthSq = 1.0 - p.r(i, j) * p.r(i, j);
+            if (lengthSq < 1e-10)
+                continue; // parallel axes: the face axes already cover this direction
+            const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            const double ra = ea[i1] * p.absR(i2, j) + ea[i2] * p.absR(i1, j);
+            const double rb = eb[j1] * p.absR(i, j2) + eb[j2] * p.absR(i, j1);
+            const double s = std::abs(p.t[i2] * p.r(i1, j) - p.t[i1] * p.r(i2, j)) - ra - rb;
+            if (s > 0.0)
+                gap = std::max(gap, s / std::sqrt(lengthSq));
+        }
+    }
+    return gap;
+}
+
+struct NodePair
+{
+    std::int32_t a;
+    std::int32_t b;
+    double lowerBound;
+};
+
+/// Whether the traversal should split a's box (else b's).
+inline bool descendA(const ObbNode& a, const ObbNode& b)
+{
+    return !a.isLeaf() && (b.isLeaf() || a.size() >= b.size());
+}
+
+Contact contactOf(const ObbTree::Triangle& a, const ObbTree::Triangle& bInA,
+                  const Eigen::Isometry3d& poseA)
+{
+    Eigen::Vector3d onA, onB;
+    triangleDistance(a.data(), bInA.data(), onA, onB);
+    Contact contact;
+    contact.position = poseA * onA;
+    // B's outward normal points away from B; from A towards B is its opposite.
+    const Eigen::Vector3d normalB = (bInA[1] - bInA[0]).cross(bInA[2] - bInA[0]);
+    if (normalB.squaredNorm() > 0.0)
+        contact.normal = -(poseA.linear() * normalB.normalized());
+    return contact;
+}
+
+struct DistanceSearch
+{
+    double best = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d onA = Eigen::Vector3d::Zero();
+    Eigen::Vector3d onB = Eigen::Vector3d::Zero(); // both in A's frame
+};
+
+/// Branch and bound over box pairs, nearer pairs first. Stops as soon as a pair closer than or
+/// at `stopAt` is found; ignores pairs farther than `cutoff`.
+DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relative& rel,
+                              double stopAt, double cutoff)
+{
+    DistanceSearch search;
+    search.best = cutoff;
+    std::vector<NodePair> stack;
+    stack.reserve(128);
+    stack.push_back({0, 0, boxDistanceLowerBound(ta.nodes[0], tb.nodes[0], rel)});
+    bool found = false;
+    while (!stack.empty())
+    {
+        const NodePair pair = stack.back();
+        stack.pop_back();
+        if (pair.lowerBound > search.best || (found && pair.lowerBound >= search.best))
+            continue;
+        const ObbNode& a = ta.nodes[pair.a];
+        const ObbNode& b = tb.nodes[pair.b];
+        if (a.isLeaf() && b.isLeaf())
+        {
+            const ObbTree::Triangle bInA = rel.apply(tb.triangles[b.triangle]);
+            Eigen::Vector3d onA, onB;
+            const double d = triangleDistance(ta.triangles[a.triangle].data(), bInA.data(), onA, onB);
+            if (d < search.best || (!found && d <= search.best))
+            {
+                found = true;
+                search.best = d;
+                search.onA = onA;
+                search.onB = onB;
+                if (d <= stopAt)
+                    break;
+            }
+            continue;
+        }
+        NodePair first, second;
+        if (descendA(a, b))
+        {
+            first = {a.firstChild, pair.b, 0.0};
+            second = {a.firstChild + 1, pair.b, 0.0};
+        }
+        else
+        {
+            first = {pair.a, b.firstChild, 0.0};
+            second = {pair.a, b.firstChild + 1, 0.0};
+        }
+        first.lowerBound = boxDistanceLowerBound(ta.nodes[first.a], tb.nodes[first.b], rel);
+        second.lowerBound = boxDistanceLowerBound(ta.nodes[second.a], tb.nodes[second.b], rel);
+        if (first.lowerBound > second.lowerBound)
+            std::swap(first, second);
+        // The nearer pair goes on top so that it is explored first and tightens the bound.
+        if (second.lowerBound <= search.best)
+            stack.push_back(second);
+        if (first.lowerBound <= search.best)
+            stack.push_back(first);
+    }
+    if (!found)
+        search.best = std::numeric_limits<double>::infinity();
+    return search;
+}
+
+} // namespace
+
+std::shared_ptr<const CollisionModel> PqpBackend::doCreateModel(const geometry::TriMesh& mesh) const
+{
+    return std::make_shared<const ObbTree>(pqp::buildObbTree(mesh));
+}
+
+CollisionResult PqpBackend::doCollide(const CollisionModel& a, const Eigen::Isometry3d& poseA,
+                                      const CollisionModel& b, const Eigen::Isometry3d& poseB,
+                                      const CollisionRequest& request) const
+{
+    const ObbTree& ta = asTree(a);
+    const ObbTree& tb = asTree(b);
+    CollisionResult result;
+    if (ta.nodes.empty() || tb.nodes.empty())
+        return result;
+    const Relative rel(poseA, poseB);
+
+    if (request.securityMargin > 0.0)
+    {
+        const DistanceSearch search =
+            searchDistance(ta, tb, rel, request.securityMargin, request.securityMargin);
+        result.collision = search.best <= request.securityMargin;
+        if (result.collision && request.computeContacts && request.maxContacts > 0)
+        {
+            Contact contact;
+            contact.position = poseA * (0.5 * (search.onA + search.onB));
+            const Eigen::Vector3d direction = search.onB - search.onA;
+            if (direction.squaredNorm() > 0.0)
+                contact.normal = poseA.linear() * direction.normalized();
+            contact.penetrationDepth = request.securityMargin - search.best;
+            result.contacts.push_back(contact);
+        }
+        return result;
+    }
+
+    const std::size_t wanted = std::max<std::size_t>(request.maxContacts, 1);
+    std::size_t found = 0;
+    std::vector<NodePair> stack;
+    stack.reserve(128);
+    stack.push_back({0, 0, 0.0});
+    while (!stack.empty())
+    {
+        const NodePair pair = stack.back();
+        stack.pop_back();
+        const ObbNode& na = ta.nodes[pair.a];
+        const ObbNode& nb = tb.nodes[pair.b];
+        if (!boxesOverlap(na, nb, rel))
+            continue;
+        if (na.isLeaf() && nb.isLeaf())
+        {
+            const ObbTree::Triangle bInA = rel.apply(tb.triangles[nb.triangle]);
+            if (!trianglesIntersect(ta.triangles[na.triangle].data(), bInA.data()))
+                continue;
+            result.collision = true;
+            if (request.computeContacts)
+                result.contacts.push_back(contactOf(ta.triangles[na.triangle], bInA, poseA));
+            if (++found >= wanted)
+                break;
+            continue;
+        }
+        if (descendA(na, nb))
+        {
+            stack.push_back({na.firstChild + 1, pair.b, 0.0});
+            stack.push_back({na.firstChild, pair.b, 0.0});
+        }
+        else
+        {
+            stack.push_back({pair.a, nb.firstChild + 1, 0.0});
+            stack.push_back({pair.a, nb.firstChild, 0.0});
+        }
+    }
+    return result;
+}
+
+DistanceResult PqpBackend::doDistance(const CollisionModel& a, const Eigen::Isometry3d& poseA,
+                                      const CollisionModel& b, const Eigen::Isometry3d& poseB,
+                                      const DistanceRequest& request) const
+{
+    const ObbTree& ta = asTree(a);
+    const ObbTree& tb = asTree(b);
+    DistanceResult result;
+    if (ta.nodes.empty() || tb.nodes.empty())
+        return result;
+    const Relative rel(poseA, poseB);
+    const double cutoff = std::isnan(request.upperBound)
+                              ? std::numeric_limits<double>::infinity()
+                              : request.upperBound;
+    const DistanceSearch search = searchDistance(ta, tb, rel, 0.0, cutoff);
+    result.distance = search.best;
+    result.pointOnA = poseA * search.onA;
+    result.pointOnB = poseA * search.onB;
+    return result;
+}
+
+} // namespace simox::collision
