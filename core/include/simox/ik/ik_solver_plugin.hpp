@@ -4,8 +4,12 @@
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <functional>
+#include <cstdint>
+#include <simox/model/robot_data.hpp>
+#include <simox/model/robot_model.hpp>
 #include <simox/plugin/guarded_call.hpp>
 #include <string>
+#include <vector>
 
 namespace simox::ik
 {
@@ -26,6 +30,23 @@ struct IkProblem
     double positionTolerance = 1.0;     // mm
     double orientationTolerance = 0.01; // rad
     int maxIterations = 200;
+
+    /// Optional engine view of the same chain, for solvers with analytic Jacobians
+    /// (simox/kinematics): `data` gives the base pose and the joints outside the chain (solvers
+    /// work on a copy), `jointNodes` the chain's nodes in q order, `tcp` the controlled frame.
+    /// With `model` null, solvers use forwardKinematics only.
+    const simox::model::RobotModel* model = nullptr;
+    const simox::model::RobotData* data = nullptr;
+    std::vector<simox::model::NodeIndex> jointNodes;
+    simox::model::NodeIndex tcp = simox::model::kNoIndex;
+    /// Random restarts after the attempt from the seed (0: one attempt, the benchmark's rule);
+    /// maxIterations counts all attempts together.
+    int maxRestarts = 0;
+    /// Stop restarting after this many microseconds (<= 0: no time limit).
+    double timeBudgetUs = 0.0;
+    std::uint64_t randomSeed = 0;
+    /// Optional check of a candidate (e.g. collision free); a solution must pass it.
+    std::function<bool(const Eigen::VectorXd& q)> isValid;
 };
 
 struct IkResult
@@ -35,6 +56,7 @@ struct IkResult
     double positionError = 0.0;    // mm
     double orientationError = 0.0; // rad
     int iterations = 0;
+    int attempts = 0;
     /// Why the solver stopped, for humans.
     std::string message;
 };

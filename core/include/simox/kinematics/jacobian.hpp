@@ -1,0 +1,104 @@
+#pragma once
+// Analytic Jacobians, task errors and joint groups as free functions over (model, data).
+// Units: mm and rad; rows x, y, z, then wx, wy, wz (Simox's order).
+
+#include <simox/core/export.hpp>
+#include <simox/math/pose.hpp>
+#include <simox/model/robot_data.hpp>
+#include <simox/model/robot_model.hpp>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace simox::kinematics
+{
+
+using model::NodeIndex;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// Simox's CartesianSelection bit mask: which rows of a TCP's Jacobian and error are used.
+enum CartesianSelection : unsigned
+{
+    X = 1,
+    Y = 2,
+    Z = 4,
+    Position = 7,
+    Orientation = 8,
+    All = 15
+};
+
+/// Number of rows a selection produces (one per position axis, three for orientation).
+SIMOX_CORE_EXPORT int selectedRowCount(unsigned selection);
+
+/// Joints that an algorithm moves, with what it needs precomputed so that setting values and
+/// updating poses allocates nothing. Nodes may be fixed (their columns stay zero).
+struct SIMOX_CORE_EXPORT JointGroup
+{
+    std::vector<NodeIndex> nodes;      ///< the columns, in the caller's order
+    std::vector<model::JointIndex> qIndex; ///< data.q index per node (kNoIndex when fixed)
+    Eigen::VectorXd lo, hi;            ///< limits per node (0, 0 for fixed nodes)
+    /// Revolute joints whose range spans a full turn or that are limitless: angles may wrap.
+    std::vector<bool> wraps;
+    /// Smallest set of subtree roots covering the movable nodes (for the pose update).
+    std::vector<NodeIndex> updateRoots;
+    bool hasPropagation = false;       ///< then setValues falls back to model::setJointValues
+
+    JointGroup() = default;
+    JointGroup(const model::RobotModel& model, std::vector<NodeIndex> nodes);
+    Eigen::Index size() const { return static_cast<Eigen::Index>(nodes.size()); }
+
+    /// The current values (0 for fixed nodes).
+    void getValues(const model::RobotData& data, Eigen::VectorXd& out) const;
+    /// Sets the values (limits applied as data.enforceJointLimits says) and updates the poses.
+    void setValues(const model::RobotModel& model, model::RobotData& data, const Eigen::VectorXd& values) const;
+    /// Clamps into the limits; wrapping joints are moved by multiples of 2 pi first.
+    void clampToLimits(Eigen::VectorXd& values) const;
+    /// True when every value lies within its limits (wrapping joints: up to a multiple of 2 pi).
+    bool withinLimits(const Eigen::VectorXd& values, double tolerance = 1e-9) const;
+};
+
+/// 6 x n Jacobian of the frame `tcp` in world coordinates. Column i belongs to group.nodes[i]:
+/// revolute a x (p_tcp - p_joint) over a, prismatic (R axis) over 0, zero when the node does not
+/// move the tcp (not an ancestor) or is fixed. `out` must have 6 rows and group.size() columns.
+SIMOX_CORE_EXPORT void computeJacobian(const model::RobotModel& model, const model::RobotData& data,
+                                       const JointGroup& group, NodeIndex tcp, Eigen::Ref<Eigen::MatrixXd> out);
+
+/// 3 x n position Jacobian of a point (global, mm) rigidly attached to `body`.
+SIMOX_CORE_EXPORT void computePointJacobian(const model::RobotModel& model, const model::RobotData& data,
+                                            const JointGroup& group, NodeIndex body,
+                                            const Eigen::Vector3d& pointGlobal,
+                                            Eigen::Ref<Eigen::MatrixXd> out);
+
+/// One TCP of a stacked Jacobian.
+struct JacobianTarget
+{
+    NodeIndex tcp = model::kNoIndex;
+    unsigned selection = All;
+};
+
+/// Scratch space a caller owns, so repeated calls allocate nothing once sized.
+struct JacobianWorkspace
+{
+    Eigen::MatrixXd full; ///< 6 x n per TCP
+};
+
+/// The Jacobians of several TCPs, rows selected per TCP and stacked in order. When `frame` is
+/// given, all rows are expressed in that node's frame. `out` is resized only when its size differs.
+SIMOX_CORE_EXPORT void computeJacobian(const model::RobotModel& model, const model::RobotData& data,
+                                       const JointGroup& group, const std::vector<JacobianTarget>& targets,
+                                       JacobianWorkspace& workspace, Eigen::MatrixXd& out,
+                                       NodeIndex frame = model::kNoIndex);
+
+/// Simox's task error (always world coordinates): position p_goal - p, orientation the rotation
+/// vector (axis * angle, angle in [0, pi]) of R_goal R^T.
+SIMOX_CORE_EXPORT Vector6d poseError(const Pose& current, const Pose& goal);
+
+/// The rows of poseError chosen by `selection`, in Jacobian row order.
+SIMOX_CORE_EXPORT void selectRows(const Vector6d& error, unsigned selection, Eigen::Ref<Eigen::VectorXd> out);
+
+/// Angle (rad) of R_a^T R_b, robust near 0 and pi.
+SIMOX_CORE_EXPORT double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
+
+} // namespace simox::kinematics

@@ -1,0 +1,74 @@
+#include <VirtualRobot/IK/GenericIKSolver.h>
+#include <VirtualRobot/Nodes/RobotNode.h>
+#include <VirtualRobot/Robot.h>
+#include <VirtualRobot/RobotNodeSet.h>
+#include <VirtualRobot/VirtualRobotException.h>
+#include <limits>
+#include <simox/model/kinematics.hpp>
+
+namespace VirtualRobot
+{
+namespace kin = simox::kinematics;
+
+GenericIKSolver::GenericIKSolver(RobotNodeSetPtr rns, JacobiProvider::InverseJacobiMethod invJacMethod)
+    : AdvancedIKSolver(std::move(rns)), method_(invJacMethod)
+{
+    jacobian_ = std::make_shared<DifferentialIK>(rns_, RobotNodePtr(), method_);
+    jacobian_->checkImprovements(true);
+}
+
+void GenericIKSolver::setupJacobian(float stepSize, int maxLoops)
+{
+    stepSize_ = stepSize;
+    maxSteps_ = maxLoops;
+}
+
+void GenericIKSolver::setupTranslationalJoint(const RobotNodePtr& node, float initialValue)
+{
+    THROW_VR_EXCEPTION_IF(!node || !rns_->hasRobotNode(node), "GenericIKSolver::setupTranslationalJoint: node not in the set");
+    translationalJoints_[node->getIndex()] = initialValue;
+}
+
+bool GenericIKSolver::solve(const Eigen::Matrix4f& globalPose, CartesianSelection selection, int maxLoops)
+{
+    lastSteps_ = 0;
+    if (!checkReachable(globalPose))
+        return false;
+    jacobian_->clearGoals();
+    jacobian_->setGoal(globalPose, rns_->getTCP(), selection, maxErrorPositionMM_, maxErrorOrientationRad_);
+    Robot& robot = *rns_->getRobot();
+    const kin::JointGroup& group = jacobian_->getJointGroup();
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Eigen::VectorXd q, best;
+    double bestError = std::numeric_limits<double>::infinity();
+    for (int attempt = 0; attempt < std::max(1, maxLoops); ++attempt)
+    {
+        if (attempt > 0) // a random configuration within the limits
+        {
+            q.resize(group.size());
+            for (Eigen::Index i = 0; i < group.size(); ++i)
+            {
+                const auto fixed = translationalJoints_.find(group.nodes[static_cast<std::size_t>(i)]);
+                q[i] = fixed != translationalJoints_.end() ? fixed->second
+                                                           : group.lo[i] + (group.hi[i] - group.lo[i]) * unit(random_);
+            }
+            group.setValues(robot.model(), robot.data(), q);
+        }
+        const bool reached = jacobian_->solveIK(stepSize_, 0.0f, maxSteps_);
+        // Verify by a full forward kinematics pass before reporting success.
+        simox::model::forwardKinematics(robot.model(), robot.data());
+        if (reached && jacobian_->checkTolerances() && checkValid())
+            return true;
+        const double error = jacobian_->getErrorPosition() + 100.0 * jacobian_->getErrorRotation();
+        if (error < bestError)
+        {
+            bestError = error;
+            group.getValues(robot.data(), best);
+        }
+    }
+    if (best.size() == group.size())
+        group.setValues(robot.model(), robot.data(), best);
+    return false;
+}
+
+} // namespace VirtualRobot

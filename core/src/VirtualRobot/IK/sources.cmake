@@ -1,0 +1,8 @@
+# The manual's kinematics classes (VirtualRobot/IK) and MathTools.
+target_sources(simox-core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/JacobiProvider.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/DifferentialIK.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/AdvancedIKSolver.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/GenericIKSolver.cpp)
+get_filename_component(SIMOX_MATHTOOLS_SOURCE ${CMAKE_CURRENT_LIST_DIR}/../MathTools.cpp ABSOLUTE)
+target_sources(simox-core PRIVATE ${SIMOX_MATHTOOLS_SOURCE})

@@ -1,0 +1,239 @@
+#include <simox/kinematics/jacobian.hpp>
+#include <simox/model/kinematics.hpp>
+
+#include <VirtualRobot/VirtualRobotException.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace simox::kinematics
+{
+
+int selectedRowCount(unsigned selection)
+{
+    return ((selection & X) ? 1 : 0) + ((selection & Y) ? 1 : 0) + ((selection & Z) ? 1 : 0) +
+           ((selection & Orientation) ? 3 : 0);
+}
+
+JointGroup::JointGroup(const model::RobotModel& model, std::vector<NodeIndex> groupNodes)
+    : nodes(std::move(groupNodes))
+{
+    const Eigen::Index n = size();
+    qIndex.resize(nodes.size(), model::kNoIndex);
+    lo = Eigen::VectorXd::Zero(n);
+    hi = Eigen::VectorXd::Zero(n);
+    wraps.assign(nodes.size(), false);
+    std::vector<NodeIndex> movable;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+        THROW_VR_EXCEPTION_IF(nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= model.numberOfNodes(),
+                              "JointGroup: node index " + std::to_string(nodes[i]) + " out of range");
+        const model::Node& node = model.node(nodes[i]);
+        qIndex[i] = node.jointIndex;
+        if (node.jointIndex == model::kNoIndex)
+            continue;
+        const auto k = static_cast<Eigen::Index>(i);
+        lo[k] = node.joint.limits.lo;
+        hi[k] = node.joint.limits.hi;
+        wraps[i] = node.joint.type == model::JointType::Revolute &&
+                   (node.joint.limits.limitless || hi[k] - lo[k] >= 2.0 * M_PI - 1e-9);
+        if (!node.joint.propagations.empty())
+            hasPropagation = true;
+        movable.push_back(nodes[i]);
+    }
+    // Preorder: after sorting, a node inside an earlier root's subtree is covered by it.
+    std::sort(movable.begin(), movable.end());
+    NodeIndex coveredEnd = model::kNoIndex;
+    for (NodeIndex node : movable)
+    {
+        if (node < coveredEnd)
+            continue;
+        updateRoots.push_back(node);
+        coveredEnd = model.node(node).subtreeEnd;
+    }
+}
+
+void JointGroup::getValues(const model::RobotData& data, Eigen::VectorXd& out) const
+{
+    out.resize(size());
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        out[static_cast<Eigen::Index>(i)] = qIndex[i] == model::kNoIndex ? 0.0 : data.q[qIndex[i]];
+}
+
+void JointGroup::setValues(const model::RobotModel& model, model::RobotData& data,
+                           const Eigen::VectorXd& values) const
+{
+    THROW_VR_EXCEPTION_IF(values.size() != size(), "JointGroup::setValues: expected " +
+                                                       std::to_string(size()) + " values, got " +
+                                                       std::to_string(values.size()));
+    if (hasPropagation)
+    {
+        model::setJointValues(model, data, nodes, values);
+        return;
+    }
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+        if (qIndex[i] == model::kNoIndex)
+            continue;
+        const double v = values[static_cast<Eigen::Index>(i)];
+        data.q[qIndex[i]] = data.enforceJointLimits ? model::applyJointLimits(model.node(nodes[i]).joint, v) : v;
+    }
+    for (NodeIndex root : updateRoots)
+        model::updateSubtree(model, data, root);
+}
+
+void JointGroup::clampToLimits(Eigen::VectorXd& values) const
+{
+    for (Eigen::Index i = 0; i < size(); ++i)
+    {
+        if (qIndex[static_cast<std::size_t>(i)] == model::kNoIndex)
+            continue;
+        double& v = values[i];
+        if (wraps[static_cast<std::size_t>(i)])
+        {
+            const double span = 2.0 * M_PI;
+            if (v < lo[i])
+                v += span * std::ceil((lo[i] - v) / span);
+            else if (v > hi[i])
+                v -= span * std::ceil((v - hi[i]) / span);
+        }
+        v = std::clamp(v, lo[i], hi[i]);
+    }
+}
+
+bool JointGroup::withinLimits(const Eigen::VectorXd& values, double tolerance) const
+{
+    for (Eigen::Index i = 0; i < size(); ++i)
+    {
+        if (qIndex[static_cast<std::size_t>(i)] == model::kNoIndex)
+            continue;
+        double v = values[i];
+        if (wraps[static_cast<std::size_t>(i)])
+        {
+            while (v < lo[i] - tolerance)
+                v += 2.0 * M_PI;
+            while (v > hi[i] + tolerance)
+                v -= 2.0 * M_PI;
+        }
+        if (v < lo[i] - tolerance || v > hi[i] + tolerance)
+            return false;
+    }
+    return true;
+}
+
+namespace
+{
+
+// One column for node i: what a unit change of its joint does to a point `p` attached below it.
+inline void jointColumn(const model::Node& node, const Pose& nodePose, const Eigen::Vector3d& p,
+                        Eigen::Ref<Eigen::Vector3d> linear, Eigen::Ref<Eigen::Vector3d> angular)
+{
+    const Eigen::Vector3d axis = nodePose.linear() * node.joint.axis;
+    if (node.joint.type == model::JointType::Revolute)
+    {
+        linear = axis.cross(p - nodePose.translation());
+        angular = axis;
+    }
+    else
+    {
+        linear = axis;
+        angular.setZero();
+    }
+}
+
+} // namespace
+
+void computeJacobian(const model::RobotModel& model, const model::RobotData& data, const JointGroup& group,
+                     NodeIndex tcp, Eigen::Ref<Eigen::MatrixXd> out)
+{
+    const Eigen::Vector3d p = data.globalPose(tcp).translation();
+    for (std::size_t i = 0; i < group.nodes.size(); ++i)
+    {
+        const auto c = static_cast<Eigen::Index>(i);
+        const NodeIndex n = group.nodes[i];
+        if (group.qIndex[i] == model::kNoIndex || !model.isAncestorOrSelf(n, tcp))
+        {
+            out.col(c).setZero();
+            continue;
+        }
+        jointColumn(model.node(n), data.globalPose(n), p, out.col(c).head<3>(), out.col(c).tail<3>());
+    }
+}
+
+void computePointJacobian(const model::RobotModel& model, const model::RobotData& data, const JointGroup& group,
+                          NodeIndex body, const Eigen::Vector3d& pointGlobal, Eigen::Ref<Eigen::MatrixXd> out)
+{
+    Eigen::Vector3d unusedAngular;
+    for (std::size_t i = 0; i < group.nodes.size(); ++i)
+    {
+        const auto c = static_cast<Eigen::Index>(i);
+        const NodeIndex n = group.nodes[i];
+        if (group.qIndex[i] == model::kNoIndex || !model.isAncestorOrSelf(n, body))
+        {
+            out.col(c).setZero();
+            continue;
+        }
+        jointColumn(model.node(n), data.globalPose(n), pointGlobal, out.col(c).head<3>(), unusedAngular);
+    }
+}
+
+void computeJacobian(const model::RobotModel& model, const model::RobotData& data, const JointGroup& group,
+                     const std::vector<JacobianTarget>& targets, JacobianWorkspace& workspace,
+                     Eigen::MatrixXd& out, NodeIndex frame)
+{
+    Eigen::Index rows = 0;
+    for (const JacobianTarget& t : targets)
+        rows += selectedRowCount(t.selection);
+    if (out.rows() != rows || out.cols() != group.size())
+        out.resize(rows, group.size());
+    if (workspace.full.rows() != 6 || workspace.full.cols() != group.size())
+        workspace.full.resize(6, group.size());
+    Eigen::Index row = 0;
+    for (const JacobianTarget& t : targets)
+    {
+        computeJacobian(model, data, group, t.tcp, workspace.full);
+        if (frame != model::kNoIndex)
+        {
+            const Eigen::Matrix3d toFrame = data.globalPose(frame).linear().transpose();
+            workspace.full.topRows<3>() = toFrame * workspace.full.topRows<3>();
+            workspace.full.bottomRows<3>() = toFrame * workspace.full.bottomRows<3>();
+        }
+        for (int axis = 0; axis < 3; ++axis)
+            if (t.selection & (1u << axis))
+                out.row(row++) = workspace.full.row(axis);
+        if (t.selection & Orientation)
+        {
+            out.middleRows<3>(row) = workspace.full.bottomRows<3>();
+            row += 3;
+        }
+    }
+}
+
+Vector6d poseError(const Pose& current, const Pose& goal)
+{
+    Vector6d e;
+    e.head<3>() = goal.translation() - current.translation();
+    const Eigen::AngleAxisd aa(Eigen::Matrix3d(goal.linear() * current.linear().transpose()));
+    e.tail<3>() = aa.axis() * aa.angle();
+    return e;
+}
+
+void selectRows(const Vector6d& error, unsigned selection, Eigen::Ref<Eigen::VectorXd> out)
+{
+    Eigen::Index row = 0;
+    for (int axis = 0; axis < 3; ++axis)
+        if (selection & (1u << axis))
+            out[row++] = error[axis];
+    if (selection & Orientation)
+        out.segment<3>(row) = error.tail<3>();
+}
+
+double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
+{
+    // atan2 of |sin| and cos from the quaternion is accurate at both ends, unlike acos(trace).
+    const Eigen::Quaterniond q(Eigen::Matrix3d(a.transpose() * b));
+    return 2.0 * std::atan2(q.vec().norm(), std::abs(q.w()));
+}
+
+} // namespace simox::kinematics
