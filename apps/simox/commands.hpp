@@ -20,5 +20,6 @@ int runFk(int argc, char** argv);
 int runInfo(int argc, char** argv);
 int runDemo(int argc, char** argv);
 int runMesh(int argc, char** argv);
+int runIk(int argc, char** argv);
 
 } // namespace simox::tool

@@ -21,6 +21,7 @@ const Command kCommands[] = {
     {"demo", "the main job: the demo scene, its configurations and grasps", simox::tool::runDemo},
     {"info", "summary of a robot, object, obstacle or scene file", simox::tool::runInfo},
     {"fk", "global pose of every node of a robot after setting joint values", simox::tool::runFk},
+    {"ik", "inverse kinematics of a node set for a TCP pose (ik-solver plugins)", simox::tool::runIk},
 };
 
 void printHelp(std::ostream& out)

@@ -1,0 +1,382 @@
+// bench_kinematics --robot FILE.xml --rns NAME --queries DIR [--json] [--limit N] [--kdl-limit N]
+//                  [--armar FILE]
+// FK, Jacobian and IK on the shared bench robots (../shared/bench), side by side with KDL built
+// from the robot's JSON chain (FILE.json beside FILE.xml; metres inside KDL). Success: position
+// error < 0.1 mm, orientation error < 1e-3 rad, within the limits, checked by FK.
+#include <VirtualRobot/Robot.h>
+#include <VirtualRobot/RobotNodeSet.h>
+#include <VirtualRobot/XML/RobotIO.h>
+
+#include <simox/ik/ik_solver_plugin.hpp>
+#include <simox/ik/jacobian_ik_solver.hpp>
+#include <simox/kinematics/jacobian.hpp>
+#include <simox/model/kinematics.hpp>
+#ifdef SIMOX_HAVE_IK_LM
+#include <simox/plugins/ik_lm/lm_ik_solver.hpp>
+#endif
+
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+namespace kin = simox::kinematics;
+
+std::vector<std::vector<double>> readCsv(const std::string& file)
+{
+    std::ifstream in(file);
+    if (!in)
+        throw std::runtime_error("cannot read " + file);
+    std::string line;
+    std::getline(in, line); // header
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line))
+    {
+        std::vector<double> row;
+        std::stringstream cells(line);
+        std::string cell;
+        while (std::getline(cells, cell, ','))
+            row.push_back(std::stod(cell));
+        if (!row.empty())
+            rows.push_back(row);
+    }
+    return rows;
+}
+
+KDL::Frame kdlFrame(const nlohmann::json& origin)
+{
+    const auto& xyz = origin["xyz"];
+    const auto& rpy = origin["rpy"];
+    return KDL::Frame(KDL::Rotation::RPY(rpy[0], rpy[1], rpy[2]),
+                      KDL::Vector(xyz[0].get<double>() / 1000.0, xyz[1].get<double>() / 1000.0,
+                                  xyz[2].get<double>() / 1000.0));
+}
+
+// T = F_1 Rz(q_1) F_2 ... Rz(q_n) F_tool as KDL segments.
+KDL::Chain kdlChain(const nlohmann::json& robot, KDL::JntArray& lo, KDL::JntArray& hi)
+{
+    KDL::Chain chain;
+    const auto& joints = robot["joints"];
+    chain.addSegment(KDL::Segment("base_offset", KDL::Joint(KDL::Joint::None), kdlFrame(joints[0]["origin"])));
+    lo.resize(static_cast<unsigned>(joints.size()));
+    hi.resize(static_cast<unsigned>(joints.size()));
+    for (std::size_t i = 0; i < joints.size(); ++i)
+    {
+        const KDL::Frame tip = i + 1 < joints.size() ? kdlFrame(joints[i + 1]["origin"]) : kdlFrame(robot["tool"]["origin"]);
+        chain.addSegment(KDL::Segment(joints[i]["child_link"].get<std::string>(),
+                                      KDL::Joint(joints[i]["name"].get<std::string>(), KDL::Joint::RotZ), tip));
+        lo(static_cast<unsigned>(i)) = joints[i]["limits"]["lo"];
+        hi(static_cast<unsigned>(i)) = joints[i]["limits"]["hi"];
+    }
+    return chain;
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return 0.0;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+// ns per call: chunks of `chunk` calls timed together, median over chunks.
+template <class F> double nsPerCall(std::size_t count, F&& call, std::size_t chunk = 100)
+{
+    std::vector<double> perCall;
+    for (std::size_t begin = 0; begin + chunk <= count; begin += chunk)
+    {
+        const auto t0 = Clock::now();
+        for (std::size_t i = begin; i < begin + chunk; ++i)
+            call(i);
+        perCall.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / static_cast<double>(chunk));
+    }
+    return median(perCall);
+}
+
+struct IkStats
+{
+    int solved = 0;
+    int total = 0;
+    std::vector<double> timesUs;
+    nlohmann::json toJson() const
+    {
+        const double mean = timesUs.empty() ? 0.0 : std::accumulate(timesUs.begin(), timesUs.end(), 0.0) / timesUs.size();
+        return {{"success_rate", total ? static_cast<double>(solved) / total : 0.0},
+                {"mean_us", mean},
+                {"median_us", median(timesUs)},
+                {"queries", total}};
+    }
+};
+
+bool withinLimits(const Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+{
+    for (Eigen::Index i = 0; i < q.size(); ++i)
+    {
+        double v = q[i];
+        // Revolute angles may be shifted by 2 pi (the bench's rule).
+        while (v < lo[i] - 1e-12 && v + 2 * M_PI <= hi[i] + 1e-12)
+            v += 2 * M_PI;
+        while (v > hi[i] + 1e-12 && v - 2 * M_PI >= lo[i] - 1e-12)
+            v -= 2 * M_PI;
+        if (v < lo[i] - 1e-12 || v > hi[i] + 1e-12)
+            return false;
+    }
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    std::string robotFile, rns = "Arm", queries, armarFile;
+    bool json = false;
+    std::size_t limit = 0, kdlLimit = 0;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        auto next = [&]() -> std::string {
+            if (i + 1 >= argc)
+                throw std::runtime_error(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--robot")
+            robotFile = next();
+        else if (a == "--rns")
+            rns = next();
+        else if (a == "--queries")
+            queries = next();
+        else if (a == "--json")
+            json = true;
+        else if (a == "--limit")
+            limit = std::stoul(next());
+        else if (a == "--kdl-limit")
+            kdlLimit = std::stoul(next());
+        else if (a == "--armar")
+            armarFile = next();
+        else
+        {
+            std::cerr << "unknown option " << a << "\n";
+            return 2;
+        }
+    }
+    if (robotFile.empty() || queries.empty())
+    {
+        std::cerr << "usage: bench_kinematics --robot FILE.xml --rns NAME --queries DIR [--json] [--limit N] "
+                     "[--kdl-limit N] [--armar ArmarIII.xml]\n";
+        return 2;
+    }
+    const std::string stem = std::filesystem::path(robotFile).stem().string();
+    VirtualRobot::RobotIO::LoadOptions loadOptions;
+    loadOptions.description = VirtualRobot::RobotIO::eStructure;
+    loadOptions.warnings = [](const simox::Warning&) {};
+    const auto model = VirtualRobot::RobotIO::loadRobotModel(robotFile, loadOptions);
+    const simox::model::NodeSetSpec* set = model->findNodeSet(rns);
+    if (!set)
+        throw std::runtime_error("no node set " + rns);
+    const kin::JointGroup group(*model, set->nodes);
+    simox::model::RobotData data(*model);
+    data.enforceJointLimits = false;
+
+    const auto qs = readCsv(queries + "/q_" + stem + ".csv");
+    auto iks = readCsv(queries + "/ik_" + stem + ".csv");
+    if (limit > 0 && iks.size() > limit)
+        iks.resize(limit);
+    const Eigen::Index n = group.size();
+    std::vector<Eigen::VectorXd> configurations;
+    for (const auto& row : qs)
+        configurations.push_back(Eigen::Map<const Eigen::VectorXd>(row.data(), n));
+
+    nlohmann::json out;
+    out["robot"] = robotFile;
+    out["rns"] = rns;
+    volatile double sink = 0.0;
+    out["fk_ns_median"] = nsPerCall(configurations.size(), [&](std::size_t i) {
+        group.setValues(*model, data, configurations[i]);
+        sink = sink + data.globalPose(set->tcp).translation().x();
+    });
+    Eigen::MatrixXd J(6, n);
+    out["jacobian_ns_median"] = nsPerCall(configurations.size(), [&](std::size_t i) {
+        group.setValues(*model, data, configurations[i]); // from q, as KDL's JntToJac
+        kin::computeJacobian(*model, data, group, set->tcp, J);
+        sink = sink + J(0, 0);
+    });
+    out["jacobian_only_ns_median"] = nsPerCall(configurations.size(), [&](std::size_t i) {
+        kin::computeJacobian(*model, data, group, set->tcp, J);
+        sink = sink + J(0, static_cast<Eigen::Index>(i % static_cast<std::size_t>(n)));
+    });
+
+    // IK through the plugin interface.
+    auto makeProblem = [&](const std::vector<double>& row, const simox::model::RobotData& start) {
+        simox::ik::IkProblem p;
+        p.dof = static_cast<std::size_t>(n);
+        p.lowerLimits = group.lo;
+        p.upperLimits = group.hi;
+        p.model = model.get();
+        p.data = &start;
+        p.jointNodes = set->nodes;
+        p.tcp = set->tcp;
+        p.target = simox::math::translation(Eigen::Vector3d(row[0], row[1], row[2])) *
+                   simox::math::rotation(Eigen::Quaterniond(row[3], row[4], row[5], row[6]).toRotationMatrix());
+        p.seed = Eigen::Map<const Eigen::VectorXd>(row.data() + 7, n);
+        p.positionTolerance = 0.1;
+        p.orientationTolerance = 1e-3;
+        p.maxIterations = 500;
+        return p;
+    };
+    const simox::model::RobotData start(*model);
+    auto runSolver = [&](const simox::ik::IkSolverPlugin& solver, int restarts, double budgetUs) {
+        IkStats stats;
+        for (std::size_t k = 0; k < iks.size(); ++k)
+        {
+            simox::ik::IkProblem p = makeProblem(iks[k], start);
+            p.maxRestarts = restarts;
+            p.timeBudgetUs = budgetUs;
+            p.randomSeed = k;
+            if (restarts > 0)
+                p.maxIterations = 500 * (restarts + 1);
+            const auto t0 = Clock::now();
+            const simox::ik::IkResult r = solver.solve(p);
+            stats.timesUs.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+            ++stats.total;
+            if (!r.success)
+                continue;
+            // Independent FK check of the reported solution.
+            simox::model::RobotData check = start;
+            check.enforceJointLimits = false;
+            group.setValues(*model, check, r.q);
+            simox::model::forwardKinematics(*model, check);
+            const simox::Pose& tcp = check.globalPose(set->tcp);
+            if ((tcp.translation() - p.target.translation()).norm() < 0.1 &&
+                kin::rotationAngle(tcp.linear(), p.target.linear()) < 1e-3 && withinLimits(r.q, group.lo, group.hi))
+                ++stats.solved;
+        }
+        return stats;
+    };
+    const simox::ik::JacobianIkSolver jacobianSolver;
+    out["ik"]["jacobian"] = runSolver(jacobianSolver, 0, 0.0).toJson();
+    out["ik"]["jacobian_restarts"] = runSolver(jacobianSolver, 50, 5000.0).toJson();
+#ifdef SIMOX_HAVE_IK_LM
+    const simox::ik::LmIkSolver lmSolver;
+    out["ik"]["lm"] = runSolver(lmSolver, 0, 0.0).toJson();
+    out["ik"]["lm_restarts"] = runSolver(lmSolver, 100, 5000.0).toJson();
+#endif
+    out["ik_rules"] = "jacobian, lm: one attempt from the given seed, <= 500 iterations (the bench's rule); "
+                      "*_restarts: random restarts allowed (<= 500 iterations per attempt, 5 ms budget)";
+
+    // KDL from the JSON chain.
+    std::ifstream jsonFile(std::filesystem::path(robotFile).replace_extension(".json"));
+    const nlohmann::json robotJson = nlohmann::json::parse(jsonFile);
+    KDL::JntArray lo, hi;
+    const KDL::Chain chain = kdlChain(robotJson, lo, hi);
+    KDL::ChainFkSolverPos_recursive fk(chain);
+    KDL::ChainJntToJacSolver jacSolver(chain);
+    KDL::ChainIkSolverVel_pinv velSolver(chain);
+    KDL::ChainIkSolverPos_NR_JL ikSolver(chain, lo, hi, fk, velSolver, 500, 1e-6);
+    std::vector<KDL::JntArray> kdlQ;
+    for (const auto& c : configurations)
+    {
+        KDL::JntArray q(static_cast<unsigned>(n));
+        q.data = c;
+        kdlQ.push_back(q);
+    }
+    KDL::Frame frame;
+    KDL::Jacobian kdlJ(static_cast<unsigned>(n));
+    out["kdl"]["fk_ns_median"] = nsPerCall(kdlQ.size(), [&](std::size_t i) {
+        fk.JntToCart(kdlQ[i], frame);
+        sink = sink + frame.p.x();
+    });
+    out["kdl"]["jacobian_ns_median"] = nsPerCall(kdlQ.size(), [&](std::size_t i) {
+        jacSolver.JntToJac(kdlQ[i], kdlJ);
+        sink = sink + kdlJ(0, 0);
+    });
+    IkStats kdlStats;
+    const std::size_t kdlCount = kdlLimit > 0 ? std::min(kdlLimit, iks.size()) : iks.size();
+    for (std::size_t k = 0; k < kdlCount; ++k)
+    {
+        const auto& row = iks[k];
+        KDL::JntArray seed(static_cast<unsigned>(n)), result(static_cast<unsigned>(n));
+        seed.data = Eigen::Map<const Eigen::VectorXd>(row.data() + 7, n);
+        const KDL::Frame target(KDL::Rotation::Quaternion(row[4], row[5], row[6], row[3]),
+                                KDL::Vector(row[0] / 1000.0, row[1] / 1000.0, row[2] / 1000.0));
+        const auto t0 = Clock::now();
+        ikSolver.CartToJnt(seed, target, result);
+        kdlStats.timesUs.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        ++kdlStats.total;
+        KDL::Frame reached;
+        fk.JntToCart(result, reached);
+        const double posMm = (reached.p - target.p).Norm() * 1000.0;
+        double x, y, z, w;
+        (reached.M.Inverse() * target.M).GetQuaternion(x, y, z, w);
+        const double angle = 2.0 * std::atan2(std::sqrt(x * x + y * y + z * z), std::abs(w));
+        if (posMm < 0.1 && angle < 1e-3 && withinLimits(result.data, group.lo, group.hi))
+            ++kdlStats.solved;
+    }
+    out["kdl"]["ik"]["nr_jl"] = kdlStats.toJson();
+
+    if (!armarFile.empty())
+    {
+        const auto armar = VirtualRobot::RobotIO::loadRobotModel(armarFile, loadOptions);
+        const simox::model::NodeSetSpec* arm = armar->findNodeSet("TorsoRightArm");
+        if (arm)
+        {
+            const kin::JointGroup armGroup(*armar, arm->nodes);
+            simox::model::RobotData armData(*armar);
+            std::mt19937_64 random(5);
+            std::vector<Eigen::VectorXd> armQ;
+            for (int i = 0; i < 10000; ++i)
+            {
+                Eigen::VectorXd q(armGroup.size());
+                for (Eigen::Index j = 0; j < q.size(); ++j)
+                    q[j] = armGroup.lo[j] + (armGroup.hi[j] - armGroup.lo[j]) * (static_cast<double>(random() >> 11) * 0x1.0p-53);
+                armQ.push_back(q);
+            }
+            out["chain_update"]["armar_torso_right_arm_ns_median"] = nsPerCall(armQ.size(), [&](std::size_t i) {
+                armGroup.setValues(*armar, armData, armQ[i]);
+                sink = sink + armData.globalPose(arm->tcp).translation().x();
+            });
+        }
+        std::vector<double> loadMs;
+        for (int run = 0; run < 5; ++run)
+        {
+            const auto t0 = Clock::now();
+            VirtualRobot::RobotPtr full = VirtualRobot::RobotIO::loadRobot(armarFile, VirtualRobot::RobotIO::eFull);
+            loadMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+            sink = sink + static_cast<double>(full->getNumberOfRobotNodes());
+        }
+        out["chain_update"]["armar_full_load_ms_median"] = median(loadMs);
+    }
+    // The manual's facade: RobotNodeSet::setJointValues(7 floats) with the pose update.
+    {
+        VirtualRobot::RobotPtr robot = VirtualRobot::Robot::create(model);
+        VirtualRobot::RobotNodeSetPtr facadeSet = robot->getRobotNodeSet(rns);
+        std::vector<std::vector<float>> values;
+        for (const auto& c : configurations)
+            values.emplace_back(c.data(), c.data() + c.size());
+        out["chain_update"]["facade_set_values_ns_median"] = nsPerCall(values.size(), [&](std::size_t i) {
+            facadeSet->setJointValues(values[i]);
+        });
+    }
+
+    if (json)
+    {
+        std::cout << out.dump(2) << '\n';
+        return 0;
+    }
+    std::cout << out.dump(1) << '\n';
+    return 0;
+}

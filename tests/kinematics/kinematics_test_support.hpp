@@ -1,0 +1,50 @@
+#pragma once
+// Robots, random configurations and pose helpers shared by the kinematics tests.
+
+#include <VirtualRobot/XML/RobotIO.h>
+
+#include <simox/kinematics/jacobian.hpp>
+#include <simox/model/kinematics.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
+
+namespace simox::test
+{
+
+inline std::string sharedPath(const std::string& relative) { return std::string(SIMOX_SHARED_DIR) + "/" + relative; }
+inline std::string projectDataPath(const std::string& relative)
+{
+    return std::string(SIMOX_PROJECT_DATA_DIR) + "/" + relative;
+}
+
+/// GTEST_SKIP()s the calling test when `file` is missing (the shared folder is optional).
+#define SIMOX_SKIP_IF_MISSING(file)                                                                \
+    do                                                                                             \
+    {                                                                                              \
+        if (!std::filesystem::exists(file))                                                        \
+            GTEST_SKIP() << "missing " << (file) << " (../shared not available)";                  \
+    } while (false)
+
+inline std::shared_ptr<const model::RobotModel> loadStructure(const std::string& file)
+{
+    VirtualRobot::RobotIO::LoadOptions options;
+    options.description = VirtualRobot::RobotIO::eStructure;
+    options.warnings = [](const Warning&) {};
+    return VirtualRobot::RobotIO::loadRobotModel(file, options);
+}
+
+/// Uniform values within the limits of the group's joints.
+inline Eigen::VectorXd randomConfiguration(const kinematics::JointGroup& group, std::mt19937_64& random)
+{
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Eigen::VectorXd q(group.size());
+    for (Eigen::Index i = 0; i < group.size(); ++i)
+        q[i] = group.lo[i] + (group.hi[i] - group.lo[i]) * unit(random);
+    return q;
+}
+
+} // namespace simox::test
