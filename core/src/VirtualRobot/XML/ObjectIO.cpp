@@ -48,7 +48,9 @@ xmlio::ObjectSpec readObjectString(const std::string& xml, const std::string& ba
 {
     const simox::xml::Document document = simox::xml::Document::parse(xml, "<string>");
     xmlio::MeshCache meshes;
-    xmlio::ObjectReader reader(readOptionsOf({}), &meshes);
+    ObjectIO::LoadOptions options;
+    options.strict = xmlio::defaultStrictMeshLoading();
+    xmlio::ObjectReader reader(readOptionsOf(options), &meshes);
     xmlio::ObjectSpec object =
         reader.readDocument(document, kind, xmlio::PathContext{basePath}, "");
     reader.loadMeshes(object);
@@ -82,7 +84,9 @@ bool save(const Obstacle* object, xmlio::ObjectKind kind, const std::string& xml
 
 ManipulationObjectPtr ObjectIO::loadManipulationObject(const std::string& xmlFile)
 {
-    return loadManipulationObject(xmlFile, LoadOptions());
+    LoadOptions options;
+    options.strict = xmlio::defaultStrictMeshLoading();
+    return loadManipulationObject(xmlFile, options);
 }
 
 ManipulationObjectPtr ObjectIO::loadManipulationObject(const std::string& xmlFile,
@@ -94,7 +98,9 @@ ManipulationObjectPtr ObjectIO::loadManipulationObject(const std::string& xmlFil
 
 ObstaclePtr ObjectIO::loadObstacle(const std::string& xmlFile)
 {
-    return loadObstacle(xmlFile, LoadOptions());
+    LoadOptions options;
+    options.strict = xmlio::defaultStrictMeshLoading();
+    return loadObstacle(xmlFile, options);
 }
 
 ObstaclePtr ObjectIO::loadObstacle(const std::string& xmlFile, const LoadOptions& options)

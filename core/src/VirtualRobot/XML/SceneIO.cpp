@@ -1,6 +1,7 @@
 #include <VirtualRobot/XML/SceneIO.h>
 
 #include "object_facade.hpp"
+#include "robot_reader.hpp"
 #include "scene_reader.hpp"
 #include "scene_writer.hpp"
 
@@ -83,7 +84,9 @@ ScenePtr buildScene(const xmlio::SceneSpec& spec)
 
 ScenePtr SceneIO::loadScene(const std::string& xmlFile)
 {
-    return loadScene(xmlFile, LoadOptions());
+    LoadOptions options;
+    options.strict = xmlio::defaultStrictMeshLoading();
+    return loadScene(xmlFile, options);
 }
 
 ScenePtr SceneIO::loadScene(const std::string& xmlFile, const LoadOptions& options)
@@ -100,7 +103,9 @@ ScenePtr SceneIO::loadScene(const std::string& xmlFile, const LoadOptions& optio
 
 ScenePtr SceneIO::createSceneFromString(const std::string& xml, const std::string& basePath)
 {
-    return createSceneFromString(xml, basePath, LoadOptions());
+    LoadOptions options;
+    options.strict = xmlio::defaultStrictMeshLoading();
+    return createSceneFromString(xml, basePath, options);
 }
 
 ScenePtr SceneIO::createSceneFromString(const std::string& xml, const std::string& basePath,
