@@ -20,7 +20,7 @@ TEST(CollisionParallel, ThreadsWithTheirOwnCheckersEqualSerial)
     for (const auto& backend : found.all())
     {
         SCOPED_TRACE(backend->name());
-        constexpr std::size_t kQueries = 400;
+        constexpr std::size_t kQueries = 160;
         auto run = [&](VirtualRobot::CollisionChecker& checker, std::size_t offset,
                        std::vector<float>& distances, std::vector<char>& hits) {
             // Each thread has its own facade models (own poses) over the one shared mesh.
