@@ -6,3 +6,4 @@ target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/GenericIKSolver.cpp)
 get_filename_component(SIMOX_MATHTOOLS_SOURCE ${CMAKE_CURRENT_LIST_DIR}/../MathTools.cpp ABSOLUTE)
 target_sources(simox-core PRIVATE ${SIMOX_MATHTOOLS_SOURCE})
+target_sources(simox-core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/HierarchicalIK.cpp)
