@@ -1,5 +1,5 @@
-// The `bullet` collision backend: Bullet's GImpact box tree (btGImpactQuantizedBvh) finds the
-// candidate triangle pairs; Bullet's GJK (btGjkPairDetector, zero margins, EPA for
+// The `bullet` collision backend: Bullet's GImpact box trees (btGImpactQuantizedBvh, traversed
+// with Bullet's box-box test) give the candidate triangle pairs; Bullet's GJK (btGjkPairDetector, zero margins, EPA for
 // penetration) decides each pair and measures its distance. Bullet has no mesh-mesh distance
 // query, so distance is a branch and bound over the two box trees with GJK at the leaves.
 
@@ -140,25 +140,54 @@ class BulletBackend final : public CollisionBackend
         }
         const btTransform ta = toBullet(poseA);
         const btTransform tb = toBullet(poseB);
-        btPairSet pairs;
-        btGImpactQuantizedBvh::find_collision(ma.boxes(), ta, mb.boxes(), tb, pairs);
+        // Depth-first over both GImpact trees with Bullet's box-box test (as find_collision
+        // does), stopping at the wanted number of colliding triangle pairs.
+        const btGImpactQuantizedBvh& ba = *ma.boxes();
+        const btGImpactQuantizedBvh& bb = *mb.boxes();
+        BT_BOX_BOX_TRANSFORM_CACHE bToA;
+        bToA.calc_from_homogenic(ta, tb);
         const std::size_t wanted = std::max<std::size_t>(request.maxContacts, 1);
-        for (int i = 0; i < pairs.size(); ++i)
+        std::size_t found = 0;
+        std::vector<std::pair<int, int>> stack{{0, 0}};
+        while (!stack.empty())
         {
-            const PairDistance d = triangleDistance(ma.triangles[pairs[i].m_index1], ta,
-                                                    mb.triangles[pairs[i].m_index2], tb);
+            const auto [na, nb] = stack.back();
+            stack.pop_back();
+            btAABB boxA, boxB;
+            ba.getNodeBound(na, boxA);
+            bb.getNodeBound(nb, boxB);
+            if (!boxA.overlapping_trans_cache(boxB, bToA, true))
+                continue;
+            const bool leafA = ba.isLeafNode(na);
+            const bool leafB = bb.isLeafNode(nb);
+            if (!leafA && (leafB || (boxA.m_max - boxA.m_min).length2() >=
+                                        (boxB.m_max - boxB.m_min).length2()))
+            {
+                stack.emplace_back(ba.getRightNode(na), nb);
+                stack.emplace_back(ba.getLeftNode(na), nb);
+                continue;
+            }
+            if (!leafB)
+            {
+                stack.emplace_back(na, bb.getRightNode(nb));
+                stack.emplace_back(na, bb.getLeftNode(nb));
+                continue;
+            }
+            const PairDistance d = triangleDistance(ma.triangles[ba.getNodeData(na)], ta,
+                                                    mb.triangles[bb.getNodeData(nb)], tb);
             if (d.distance > kTouching)
                 continue;
             result.collision = true;
-            if (!request.computeContacts)
-                return result;
-            Contact contact;
-            contact.position = 0.5 * (d.onA + d.onB);
-            if ((d.onB - d.onA).norm() > 0.0)
-                contact.normal = (d.onA - d.onB).normalized(); // penetration: B's point is inside A
-            contact.penetrationDepth = std::max(0.0, -d.distance);
-            result.contacts.push_back(contact);
-            if (result.contacts.size() >= wanted)
+            if (request.computeContacts)
+            {
+                Contact contact;
+                contact.position = 0.5 * (d.onA + d.onB);
+                if ((d.onB - d.onA).norm() > 0.0)
+                    contact.normal = (d.onA - d.onB).normalized(); // B's point lies inside A
+                contact.penetrationDepth = std::max(0.0, -d.distance);
+                result.contacts.push_back(contact);
+            }
+            if (++found >= wanted)
                 return result;
         }
         return result;
