@@ -106,6 +106,10 @@ TEST_F(BenchProblem, EveryBackendAgreesWithPqp)
     test::Backends found;
     const auto backends = found.all();
     ASSERT_FALSE(backends.empty());
+    constexpr std::size_t kDistanceStride = 50; // distance and witnesses on every 50th pose
+    std::vector<double> reference(poses.size(), -1.0);
+    for (std::size_t i = 0; i < poses.size(); i += kDistanceStride)
+        reference[i] = pqpDistance(i);
     for (const auto& backend : backends)
     {
         SCOPED_TRACE(backend->name());
@@ -125,13 +129,11 @@ TEST_F(BenchProblem, EveryBackendAgreesWithPqp)
             }
         }
         EXPECT_NEAR(collisions, 4892, 5);
-        // Distance and witness points on a subset (every 50th pose), checked against pqp.
-        for (std::size_t i = 0; i < poses.size(); i += 50)
+        for (std::size_t i = 0; i < poses.size(); i += kDistanceStride)
         {
             const DistanceResult d =
                 backend->distance(*model, Eigen::Isometry3d::Identity(), *model, poses[i], {});
-            const double reference = pqpDistance(i);
-            ASSERT_NEAR(d.distance, reference, tolerance(reference)) << "pose " << i;
+            ASSERT_NEAR(d.distance, reference[i], tolerance(reference[i])) << "pose " << i;
             EXPECT_NEAR((d.pointOnA - d.pointOnB).norm(), d.distance, tolerance(d.distance))
                 << "pose " << i;
             if (i % 500 == 0 && d.distance > 0.0) // any common point is a witness at 0

@@ -87,8 +87,8 @@ bool boxesOverlap(const ObbNode& a, const ObbNode& b, const Relative& rel)
     return true;
 }
 
-/// A lower bound of the distance between two boxes: the largest gap along the 15 separating
-/// axes. Exact when the closest features are a vertex and a face or two edges.
+/// A lower bound of the distance between two boxes: the larger of the gap along the 6 face
+/// axes and the gap along the direction between approximate closest points.
 double boxDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative& rel)
 {
     const BoxPair p(a, b, rel);
@@ -99,21 +99,27 @@ double boxDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative&
         gap = std::max(gap, std::abs(p.t[i]) - ea[i] - eb.dot(p.absR.row(i)));
     for (int j = 0; j < 3; ++j)
         gap = std::max(gap, std::abs(p.t.dot(p.r.col(j))) - ea.dot(p.absR.col(j)) - eb[j]);
-    for (int i = 0; i < 3; ++i)
+    // Face axes underestimate edge and corner gaps. Alternating closest-point projection
+    // between the boxes approximates their closest pair; the gap along the direction between
+    // the two points is another valid lower bound, and close to exact.
+    auto clampToA = [&](const Eigen::Vector3d& x) { return x.cwiseMax(-ea).cwiseMin(ea); };
+    auto closestOnB = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d {
+        const Eigen::Vector3d local = (p.r.transpose() * (x - p.t)).cwiseMax(-eb).cwiseMin(eb);
+        return p.t + p.r * local;
+    };
+    Eigen::Vector3d onA = clampToA(p.t);
+    Eigen::Vector3d onB = closestOnB(onA);
+    onA = clampToA(onB); // a second round: more rounds cost more than they prune
+    onB = closestOnB(onA);
+    Eigen::Vector3d direction = onB - onA;
+    const double length = direction.norm();
+    if (length > 0.0)
     {
-        const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-        for (int j = 0; j < 3; ++j)
-        {
-            const double lengthSq = 1.0 - p.r(i, j) * p.r(i, j);
-            if (lengthSq < 1e-10)
-                continue; // parallel axes: the face axes already cover this direction
-            const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-            const double ra = ea[i1] * p.absR(i2, j) + ea[i2] * p.absR(i1, j);
-            const double rb = eb[j1] * p.absR(i, j2) + eb[j2] * p.absR(i, j1);
-            const double s = std::abs(p.t[i2] * p.r(i1, j) - p.t[i1] * p.r(i2, j)) - ra - rb;
-            if (s > 0.0)
-                gap = std::max(gap, s / std::sqrt(lengthSq));
-        }
+        direction /= length;
+        const double minB =
+            direction.dot(p.t) - (p.r.transpose() * direction).cwiseAbs().dot(eb);
+        const double maxA = direction.cwiseAbs().dot(ea);
+        gap = std::max(gap, minB - maxA);
     }
     return gap;
 }

@@ -1,0 +1,16 @@
+# bench_collision: the shared collision problem per backend, plus FCL called directly.
+add_executable(bench_collision bench_collision.cpp)
+target_link_libraries(bench_collision PRIVATE Simox::core)
+target_compile_definitions(bench_collision PRIVATE
+  SIMOX_SHARED_DIR="${SIMOX_SHARED_DIR}" SIMOX_BUILD_PLUGIN_DIR="${SIMOX_BUILD_PLUGIN_DIR}")
+simox_project_target(bench_collision)
+find_package(fcl 0.7 CONFIG QUIET)
+if(TARGET fcl)
+  target_link_libraries(bench_collision PRIVATE fcl)
+  target_compile_definitions(bench_collision PRIVATE SIMOX_BENCH_RAW_FCL=1)
+endif()
+foreach(plugin simox-collision-fcl simox-collision-bullet)
+  if(TARGET ${plugin})
+    add_dependencies(bench_collision ${plugin})
+  endif()
+endforeach()
