@@ -2,6 +2,7 @@
 
 #include <VirtualRobot/VirtualRobotException.h>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <simox/collision/pqp_backend.hpp>
 #include <simox/collision/triangle_tests.hpp>
@@ -131,6 +132,36 @@ struct NodePair
     double lowerBound;
 };
 
+/// A traversal stack that lives on the call stack for the usual depths (no allocation per
+/// query) and spills to the heap for deep or unbalanced trees.
+class PairStack
+{
+  public:
+    bool empty() const { return size_ == 0 && spill_.empty(); }
+    void push(const NodePair& pair)
+    {
+        if (size_ < inline_.size())
+            inline_[size_++] = pair;
+        else
+            spill_.push_back(pair);
+    }
+    NodePair pop()
+    {
+        if (!spill_.empty())
+        {
+            const NodePair pair = spill_.back();
+            spill_.pop_back();
+            return pair;
+        }
+        return inline_[--size_];
+    }
+
+  private:
+    std::array<NodePair, 128> inline_;
+    std::size_t size_ = 0;
+    std::vector<NodePair> spill_;
+};
+
 /// Whether the traversal should split a's box (else b's).
 inline bool descendA(const ObbNode& a, const ObbNode& b)
 {
@@ -165,14 +196,12 @@ DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relati
 {
     DistanceSearch search;
     search.best = cutoff;
-    std::vector<NodePair> stack;
-    stack.reserve(128);
-    stack.push_back({0, 0, boxDistanceLowerBound(ta.nodes[0], tb.nodes[0], rel)});
+    PairStack stack;
+    stack.push({0, 0, boxDistanceLowerBound(ta.nodes[0], tb.nodes[0], rel)});
     bool found = false;
     while (!stack.empty())
     {
-        const NodePair pair = stack.back();
-        stack.pop_back();
+        const NodePair pair = stack.pop();
         if (pair.lowerBound > search.best || (found && pair.lowerBound >= search.best))
             continue;
         const ObbNode& a = ta.nodes[pair.a];
@@ -210,9 +239,9 @@ DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relati
             std::swap(first, second);
         // The nearer pair goes on top so that it is explored first and tightens the bound.
         if (second.lowerBound <= search.best)
-            stack.push_back(second);
+            stack.push(second);
         if (first.lowerBound <= search.best)
-            stack.push_back(first);
+            stack.push(first);
     }
     if (!found)
         search.best = std::numeric_limits<double>::infinity();
@@ -257,13 +286,11 @@ CollisionResult PqpBackend::doCollide(const CollisionModel& a, const Eigen::Isom
 
     const std::size_t wanted = std::max<std::size_t>(request.maxContacts, 1);
     std::size_t found = 0;
-    std::vector<NodePair> stack;
-    stack.reserve(128);
-    stack.push_back({0, 0, 0.0});
+    PairStack stack;
+    stack.push({0, 0, 0.0});
     while (!stack.empty())
     {
-        const NodePair pair = stack.back();
-        stack.pop_back();
+        const NodePair pair = stack.pop();
         const ObbNode& na = ta.nodes[pair.a];
         const ObbNode& nb = tb.nodes[pair.b];
         if (!boxesOverlap(na, nb, rel))
@@ -282,13 +309,13 @@ CollisionResult PqpBackend::doCollide(const CollisionModel& a, const Eigen::Isom
         }
         if (descendA(na, nb))
         {
-            stack.push_back({na.firstChild + 1, pair.b, 0.0});
-            stack.push_back({na.firstChild, pair.b, 0.0});
+            stack.push({na.firstChild + 1, pair.b, 0.0});
+            stack.push({na.firstChild, pair.b, 0.0});
         }
         else
         {
-            stack.push_back({pair.a, nb.firstChild + 1, 0.0});
-            stack.push_back({pair.a, nb.firstChild, 0.0});
+            stack.push({pair.a, nb.firstChild + 1, 0.0});
+            stack.push({pair.a, nb.firstChild, 0.0});
         }
     }
     return result;
