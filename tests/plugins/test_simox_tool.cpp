@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace
 {
@@ -25,7 +26,9 @@ std::string slurp(const std::filesystem::path& file)
     return text.str();
 }
 
-const std::filesystem::path kScratch = std::filesystem::temp_directory_path() / "simox-tool-test";
+// One folder per process: CTest runs the tests of this file in parallel, each in its own process.
+const std::filesystem::path kScratch =
+    std::filesystem::temp_directory_path() / ("simox-tool-test-" + std::to_string(::getpid()));
 
 /// Runs the tool with the fixture plugins on SIMOX_PLUGIN_PATH and no user config.
 ToolRun simox(const std::string& arguments)
