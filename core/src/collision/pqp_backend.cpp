@@ -90,7 +90,8 @@ bool boxesOverlap(const ObbNode& a, const ObbNode& b, const Relative& rel)
 
 /// A lower bound of the distance between two boxes: the larger of the gap along the 6 face
 /// axes and the gap along the direction between approximate closest points.
-double boxDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative& rel)
+double boxDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative& rel,
+                             double enough = std::numeric_limits<double>::infinity())
 {
     const BoxPair p(a, b, rel);
     const Eigen::Vector3d& ea = a.halfExtents;
@@ -100,6 +101,8 @@ double boxDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative&
         gap = std::max(gap, std::abs(p.t[i]) - ea[i] - eb.dot(p.absR.row(i)));
     for (int j = 0; j < 3; ++j)
         gap = std::max(gap, std::abs(p.t.dot(p.r.col(j))) - ea.dot(p.absR.col(j)) - eb[j]);
+    if (gap >= enough)
+        return gap; // already prunes: the refinement below cannot change the decision
     // Face axes underestimate edge and corner gaps. Alternating closest-point projection
     // between the boxes approximates their closest pair; the gap along the direction between
     // the two points is another valid lower bound, and close to exact.
@@ -233,8 +236,10 @@ DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relati
             first = {pair.a, b.firstChild, 0.0};
             second = {pair.a, b.firstChild + 1, 0.0};
         }
-        first.lowerBound = boxDistanceLowerBound(ta.nodes[first.a], tb.nodes[first.b], rel);
-        second.lowerBound = boxDistanceLowerBound(ta.nodes[second.a], tb.nodes[second.b], rel);
+        first.lowerBound =
+            boxDistanceLowerBound(ta.nodes[first.a], tb.nodes[first.b], rel, search.best);
+        second.lowerBound =
+            boxDistanceLowerBound(ta.nodes[second.a], tb.nodes[second.b], rel, search.best);
         if (first.lowerBound > second.lowerBound)
             std::swap(first, second);
         // The nearer pair goes on top so that it is explored first and tightens the bound.
