@@ -2,7 +2,10 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <simox/collision/collision_backend.hpp>
+#include <simox/ik/ik_solver_plugin.hpp>
 #include <simox/plugin/config.hpp>
+#include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_registry.hpp>
 
 using simox::plugin::Config;
@@ -81,9 +84,10 @@ TEST_F(ConfigFiles, WithoutFilesTheBuiltInDefaultsApply)
 {
     const Config config = loadConfig(search);
     EXPECT_EQ(config.backend("collision"), "pqp");
-    EXPECT_EQ(config.backend("planner"), "saba");
     EXPECT_EQ(config.backend("ik-solver"), "jacobian");
-    EXPECT_EQ(config.backend("grasp-quality"), "wrench-space");
+    // No built-in yet for these: they get a default together with one.
+    EXPECT_EQ(config.backend("planner"), "");
+    EXPECT_EQ(config.backend("grasp-quality"), "");
     EXPECT_EQ(config.backend("visualization"), "");
     EXPECT_TRUE(config.find("collision.backend")->origin.builtInDefault());
     EXPECT_EQ(config.find("collision.backend")->origin.toString(), "built-in default");
@@ -251,4 +255,30 @@ TEST_F(ConfigFiles, DefaultsAreNotValidatedSoAMissingDefaultDoesNotBreakOtherKin
 {
     simox::plugin::PluginRegistry empty;
     EXPECT_NO_THROW(Config().validate(empty));
+}
+
+// "Every default runs with no optional plugin installed": each backend the built-in defaults
+// select is created from a registry that holds only the implementations linked into the core.
+TEST(BuiltinDefaults, EverySelectedDefaultIsCreatedWithoutPlugins)
+{
+    const Config defaults;
+    simox::plugin::PluginRegistry registry;
+    simox::plugin::registerBuiltinPlugins(registry);
+    int selected = 0;
+    for (const std::string& kind : Config::standardKinds())
+    {
+        const std::string backend = defaults.backend(kind);
+        if (backend.empty())
+            continue;
+        ++selected;
+        EXPECT_TRUE(registry.contains(kind, backend)) << kind << " default '" << backend << "' is not built in";
+        simox::plugin::PluginRegistry::Instance instance = registry.createInstance(kind, backend);
+        EXPECT_NE(instance.object, nullptr) << kind;
+        if (instance.object)
+            instance.destroy(instance.object);
+    }
+    EXPECT_GE(selected, 2);
+    const auto collision = simox::plugin::createSelected<simox::collision::CollisionBackend>(registry, defaults);
+    ASSERT_TRUE(collision);
+    EXPECT_EQ(collision->name(), "pqp");
 }

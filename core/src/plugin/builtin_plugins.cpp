@@ -16,7 +16,9 @@ void registerBuiltinPlugins(PluginRegistry& registry)
         makeDescriptor<collision::CollisionBackend, collision::PqpBackend>(
             "pqp", "built-in OBB-tree collision and distance (after PQP)");
     registry.addBuiltin(kPqp);
-    static constexpr PluginDescriptor kJacobianIk = makeDescriptor<ik::IkSolverPlugin, ik::JacobianIkSolver>("jacobian", "GenericIK: damped pseudo-inverse gradient descent with random restarts"); registry.addBuiltin(kJacobianIk);
+    static constexpr PluginDescriptor kJacobianIk = makeDescriptor<ik::IkSolverPlugin, ik::JacobianIkSolver>(
+        "jacobian", "GenericIK: damped pseudo-inverse gradient descent with random restarts");
+    registry.addBuiltin(kJacobianIk);
 }
 
 } // namespace simox::plugin
