@@ -48,8 +48,8 @@ double median(std::vector<double> values)
 {
     if (values.empty())
         return 0.0;
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2),
-                     values.end());
+    std::nth_element(values.begin(),
+                     values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
     return values[values.size() / 2];
 }
 
@@ -82,7 +82,8 @@ std::vector<Eigen::Isometry3d> readPoses(const std::string& file)
 
 /// Runs `collide(i)` on every pose and `distance(i)` on every stride-th; fills the row.
 template <class Collide, class Distance>
-void measure(Row& row, std::size_t poses, std::size_t stride, Collide&& collide, Distance&& distance)
+void measure(Row& row, std::size_t poses, std::size_t stride, Collide&& collide,
+             Distance&& distance)
 {
     std::vector<double> times;
     times.reserve(poses);
@@ -143,7 +144,8 @@ int main(int argc, char** argv)
         std::vector<Row> rows;
         auto wanted = [&](const std::string& name) { return only.empty() || only == name; };
 
-        simox::plugin::PluginRegistry registry = simox::plugin::discoverPlugins(simox::plugin::Config());
+        simox::plugin::PluginRegistry registry =
+            simox::plugin::discoverPlugins(simox::plugin::Config());
         std::shared_ptr<simox::collision::CollisionBackend> fclBackend;
         for (const std::string& name : registry.names("collision"))
         {
@@ -189,11 +191,13 @@ int main(int argc, char** argv)
                 posesF.push_back(pose.matrix().cast<float>());
             measure(
                 row, poses.size(), stride,
-                [&](std::size_t i) {
+                [&](std::size_t i)
+                {
                     b->setGlobalPose(posesF[i]);
                     return checker.checkCollision(a, b);
                 },
-                [&](std::size_t i) {
+                [&](std::size_t i)
+                {
                     b->setGlobalPose(posesF[i]);
                     return static_cast<double>(checker.calculateDistance(a, b));
                 });
@@ -221,14 +225,18 @@ int main(int argc, char** argv)
             const fcl::DistanceRequestd distanceRequest(true);
             measure(
                 row, poses.size(), stride,
-                [&](std::size_t i) {
+                [&](std::size_t i)
+                {
                     fcl::CollisionResultd result;
-                    fcl::collide(bvh.get(), identity, bvh.get(), poses[i], collisionRequest, result);
+                    fcl::collide(bvh.get(), identity, bvh.get(), poses[i], collisionRequest,
+                                 result);
                     return result.isCollision();
                 },
-                [&](std::size_t i) {
+                [&](std::size_t i)
+                {
                     fcl::DistanceResultd result;
-                    fcl::distance(bvh.get(), identity, bvh.get(), poses[i], distanceRequest, result);
+                    fcl::distance(bvh.get(), identity, bvh.get(), poses[i], distanceRequest,
+                                  result);
                     return result.min_distance;
                 });
             rows.push_back(row);
@@ -273,10 +281,10 @@ int main(int argc, char** argv)
                 std::cout << "  {\"backend\": \"" << row.backend
                           << "\", \"collision_ns_median\": " << row.collisionNsMedian
                           << ", \"distance_ns_median\": " << row.distanceNsMedian
-                          << ", \"collisions\": " << row.collisions << ", \"build_ms\": " << row.buildMs
-                          << ", \"poses\": " << poses.size() << ", \"distance_queries\": "
-                          << (poses.size() + stride - 1) / stride << "}"
-                          << (i + 1 < rows.size() ? "," : "") << "\n";
+                          << ", \"collisions\": " << row.collisions
+                          << ", \"build_ms\": " << row.buildMs << ", \"poses\": " << poses.size()
+                          << ", \"distance_queries\": " << (poses.size() + stride - 1) / stride
+                          << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
             }
             std::cout << "]\n";
         }

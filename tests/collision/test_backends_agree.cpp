@@ -16,7 +16,10 @@ namespace
 
 constexpr double kTouching = 1e-3; // mm: closer than this the boolean may go either way
 
-double tolerance(double distance) { return std::max(1e-3, 1e-4 * distance); }
+double tolerance(double distance)
+{
+    return std::max(1e-3, 1e-4 * distance);
+}
 
 double distanceToSurface(const Eigen::Vector3d& point, const geometry::TriMesh& mesh,
                          const Eigen::Isometry3d& pose)
@@ -81,7 +84,8 @@ TEST_F(BenchProblem, PqpMatchesFclRecordedAnswers)
     for (std::size_t i = 0; i < poses.size(); ++i)
     {
         const bool hit =
-            pqp.collide(*pqpModel, Eigen::Isometry3d::Identity(), *pqpModel, poses[i], {}).collision;
+            pqp.collide(*pqpModel, Eigen::Isometry3d::Identity(), *pqpModel, poses[i], {})
+                .collision;
         collisions += hit ? 1 : 0;
         if (hit != expected[i].collide)
         {

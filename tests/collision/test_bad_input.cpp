@@ -13,7 +13,10 @@ using VirtualRobot::VirtualRobotException;
 namespace
 {
 
-geometry::TriMesh unitBox() { return geometry::tessellate(geometry::Box{10.0f, 10.0f, 10.0f}); }
+geometry::TriMesh unitBox()
+{
+    return geometry::tessellate(geometry::Box{10.0f, 10.0f, 10.0f});
+}
 
 /// A backend that is not pqp, to hand pqp a model it did not make.
 class OtherBackend : public CollisionBackend
@@ -26,13 +29,15 @@ class OtherBackend : public CollisionBackend
     {
         return std::make_shared<const CollisionModel>();
     }
-    CollisionResult doCollide(const CollisionModel&, const Eigen::Isometry3d&, const CollisionModel&,
-                              const Eigen::Isometry3d&, const CollisionRequest&) const override
+    CollisionResult doCollide(const CollisionModel&, const Eigen::Isometry3d&,
+                              const CollisionModel&, const Eigen::Isometry3d&,
+                              const CollisionRequest&) const override
     {
         return {};
     }
-    DistanceResult doDistance(const CollisionModel&, const Eigen::Isometry3d&, const CollisionModel&,
-                              const Eigen::Isometry3d&, const DistanceRequest&) const override
+    DistanceResult doDistance(const CollisionModel&, const Eigen::Isometry3d&,
+                              const CollisionModel&, const Eigen::Isometry3d&,
+                              const DistanceRequest&) const override
     {
         return {};
     }
@@ -44,7 +49,8 @@ TEST(CollisionBadInput, NonFinitePosesAreRefusedWithAMessage)
 {
     const auto backend = std::make_shared<PqpBackend>();
     const auto model = backend->createModel(unitBox());
-    for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+    for (double bad :
+         {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
     {
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.translation().x() = bad;
@@ -74,11 +80,13 @@ TEST(CollisionBadInput, EmptyMeshesNeverCollideAndAreInfinitelyFar)
     const auto backend = std::make_shared<PqpBackend>();
     const auto empty = backend->createModel(geometry::TriMesh{});
     const auto box = backend->createModel(unitBox());
-    EXPECT_FALSE(backend->collide(*empty, Eigen::Isometry3d::Identity(), *box,
-                                  Eigen::Isometry3d::Identity(), {})
+    EXPECT_FALSE(backend
+                     ->collide(*empty, Eigen::Isometry3d::Identity(), *box,
+                               Eigen::Isometry3d::Identity(), {})
                      .collision);
-    EXPECT_TRUE(std::isinf(backend->distance(*box, Eigen::Isometry3d::Identity(), *empty,
-                                             Eigen::Isometry3d::Identity(), {})
+    EXPECT_TRUE(std::isinf(backend
+                               ->distance(*box, Eigen::Isometry3d::Identity(), *empty,
+                                          Eigen::Isometry3d::Identity(), {})
                                .distance));
 }
 
@@ -110,9 +118,9 @@ TEST(CollisionBadInput, DegenerateTrianglesGiveTheBruteForceAnswer)
         EXPECT_EQ(backend->collide(*md, Eigen::Isometry3d::Identity(), *mb, pose, {}).collision,
                   bruteForceCollide(degenerate, Eigen::Isometry3d::Identity(), box, pose))
             << x;
-        EXPECT_NEAR(backend->distance(*md, Eigen::Isometry3d::Identity(), *mb, pose, {}).distance,
-                    bruteForceDistance(degenerate, Eigen::Isometry3d::Identity(), box, pose).distance,
-                    1e-9)
+        EXPECT_NEAR(
+            backend->distance(*md, Eigen::Isometry3d::Identity(), *mb, pose, {}).distance,
+            bruteForceDistance(degenerate, Eigen::Isometry3d::Identity(), box, pose).distance, 1e-9)
             << x;
     }
     // A mesh whose every triangle is the same point.
@@ -120,10 +128,10 @@ TEST(CollisionBadInput, DegenerateTrianglesGiveTheBruteForceAnswer)
     points.vertices = {{1, 1, 1}};
     points.triangles = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     const auto mp = backend->createModel(points);
-    EXPECT_TRUE(backend->collide(*mp, Eigen::Isometry3d::Identity(), *mb,
-                                 Eigen::Isometry3d::Identity(), {})
-                    .collision == bruteForceCollide(points, Eigen::Isometry3d::Identity(), box,
-                                                    Eigen::Isometry3d::Identity()));
+    EXPECT_TRUE(
+        backend->collide(*mp, Eigen::Isometry3d::Identity(), *mb, Eigen::Isometry3d::Identity(), {})
+            .collision == bruteForceCollide(points, Eigen::Isometry3d::Identity(), box,
+                                            Eigen::Isometry3d::Identity()));
 }
 
 TEST(CollisionBadInput, ModelsOfAnotherBackendAreRefused)

@@ -60,7 +60,8 @@ TEST(Broadphase, MultiObjectQueriesEqualThePairwiseAnswers)
         object.model = model;
         object.pose.translation() = Eigen::Vector3d(position(rng), position(rng), position(rng));
         object.pose.linear() =
-            Eigen::AngleAxisd(position(rng), Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+            Eigen::AngleAxisd(position(rng), Eigen::Vector3d(1, 2, 3).normalized())
+                .toRotationMatrix();
         object.localBounds = geometry::computeAABB(box);
     }
     PairFilter filter;
@@ -74,7 +75,8 @@ TEST(Broadphase, MultiObjectQueriesEqualThePairwiseAnswers)
                 continue;
             if (bruteForceCollide(box, objects[i].pose, box, objects[j].pose))
                 expected.emplace_back(i, j);
-            nearest = std::min(nearest, bruteForceDistance(box, objects[i].pose, box, objects[j].pose).distance);
+            nearest = std::min(
+                nearest, bruteForceDistance(box, objects[i].pose, box, objects[j].pose).distance);
         }
     const MultiCollisionResult all = collideAll(*backend, objects, filter, {}, false);
     EXPECT_EQ(all.pairs, expected);

@@ -43,8 +43,9 @@ TEST(CollisionChecker, BoxesAtKnownDistancesWithEveryBackend)
         b->setGlobalPose(at(150, 20, -10));
         EXPECT_FALSE(checker.checkCollision(a, b));
         Eigen::Vector3f p1, p2;
-        EXPECT_NEAR(checker.calculateDistance(a->getCollisionModel(), b->getCollisionModel(), p1, p2),
-                    50.0f, 1e-3f);
+        EXPECT_NEAR(
+            checker.calculateDistance(a->getCollisionModel(), b->getCollisionModel(), p1, p2),
+            50.0f, 1e-3f);
         EXPECT_NEAR(p1.x(), 50.0f, 1e-3f);
         EXPECT_NEAR(p2.x(), 100.0f, 1e-3f);
         EXPECT_NEAR((p1 - p2).norm(), 50.0f, 1e-3f);
@@ -151,7 +152,7 @@ TEST(CDManager, PairsAndSets)
     sets.addCollisionModel(b);
     EXPECT_FALSE(sets.isInCollision());
     EXPECT_NEAR(sets.getDistance(), 15.0f, 1e-4f); // c (x 10) to b (x 25)
-    cdm.addCollisionPair(c, group); // c with itself is skipped; c with a collides
+    cdm.addCollisionPair(c, group);                // c with itself is skipped; c with a collides
     EXPECT_TRUE(cdm.isInCollision());
     EXPECT_EQ(cdm.getDistance(), 0.0f);
 }

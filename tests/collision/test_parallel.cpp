@@ -22,7 +22,8 @@ TEST(CollisionParallel, ThreadsWithTheirOwnCheckersEqualSerial)
         SCOPED_TRACE(backend->name());
         constexpr std::size_t kQueries = 160;
         auto run = [&](VirtualRobot::CollisionChecker& checker, std::size_t offset,
-                       std::vector<float>& distances, std::vector<char>& hits) {
+                       std::vector<float>& distances, std::vector<char>& hits)
+        {
             // Each thread has its own facade models (own poses) over the one shared mesh.
             auto a = std::make_shared<VirtualRobot::CollisionModel>(mesh, "a");
             auto b = std::make_shared<VirtualRobot::CollisionModel>(mesh, "b");

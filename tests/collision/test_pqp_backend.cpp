@@ -19,7 +19,8 @@ Eigen::Isometry3d randomPose(std::mt19937& rng, double range)
     std::uniform_real_distribution<double> u(-range, range);
     std::normal_distribution<double> n(0.0, 1.0);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+    pose.linear() =
+        Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
     pose.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
     return pose;
 }
@@ -55,7 +56,8 @@ std::vector<Case> smallCases()
     std::vector<Case> cases;
     cases.push_back({"sphere-box", geometry::tessellate(geometry::Sphere{20.0f}, coarse),
                      geometry::tessellate(geometry::Box{30.0f, 10.0f, 50.0f}), 45.0});
-    cases.push_back({"cylinder-sphere", geometry::tessellate(geometry::Cylinder{8.0f, 60.0f}, coarse),
+    cases.push_back({"cylinder-sphere",
+                     geometry::tessellate(geometry::Cylinder{8.0f, 60.0f}, coarse),
                      geometry::tessellate(geometry::Sphere{15.0f}, coarse), 40.0});
     if (std::filesystem::exists(test::sharedPath("bench/meshes/Piggy6.stl")))
     {
@@ -112,11 +114,14 @@ TEST(PqpBackend, SecurityMarginMeansDistanceAtMostTheMargin)
     Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
     far.translation() = Eigen::Vector3d(13.0, 0.0, 0.0); // faces 3 mm apart
     CollisionRequest request;
-    EXPECT_FALSE(backend->collide(*model, Eigen::Isometry3d::Identity(), *model, far, request).collision);
+    EXPECT_FALSE(
+        backend->collide(*model, Eigen::Isometry3d::Identity(), *model, far, request).collision);
     request.securityMargin = 2.9;
-    EXPECT_FALSE(backend->collide(*model, Eigen::Isometry3d::Identity(), *model, far, request).collision);
+    EXPECT_FALSE(
+        backend->collide(*model, Eigen::Isometry3d::Identity(), *model, far, request).collision);
     request.securityMargin = 3.1;
-    EXPECT_TRUE(backend->collide(*model, Eigen::Isometry3d::Identity(), *model, far, request).collision);
+    EXPECT_TRUE(
+        backend->collide(*model, Eigen::Isometry3d::Identity(), *model, far, request).collision);
     EXPECT_NEAR(backend->distance(*model, Eigen::Isometry3d::Identity(), *model, far, {}).distance,
                 3.0, 1e-9);
 }

@@ -14,7 +14,10 @@ struct Tri
     Vector3d v[3];
 };
 
-Tri tri(Vector3d a, Vector3d b, Vector3d c) { return Tri{{a, b, c}}; }
+Tri tri(Vector3d a, Vector3d b, Vector3d c)
+{
+    return Tri{{a, b, c}};
+}
 
 } // namespace
 

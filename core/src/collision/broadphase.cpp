@@ -10,9 +10,15 @@ ObjectPair PairFilter::ordered(std::size_t a, std::size_t b)
     return a < b ? ObjectPair{a, b} : ObjectPair{b, a};
 }
 
-void PairFilter::ignore(std::size_t a, std::size_t b) { ignored_.insert(ordered(a, b)); }
+void PairFilter::ignore(std::size_t a, std::size_t b)
+{
+    ignored_.insert(ordered(a, b));
+}
 
-void PairFilter::allow(std::size_t a, std::size_t b) { allowed_.insert(ordered(a, b)); }
+void PairFilter::allow(std::size_t a, std::size_t b)
+{
+    allowed_.insert(ordered(a, b));
+}
 
 bool PairFilter::accepts(std::size_t a, std::size_t b) const
 {
@@ -32,9 +38,9 @@ std::vector<ObjectPair> sweepAndPrune(const std::vector<geometry::AxisAlignedBox
     for (std::size_t i = 0; i < worldBounds.size(); ++i)
         if (!worldBounds[i].empty())
             order.push_back(i);
-    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-        return worldBounds[x].min.x() < worldBounds[y].min.x();
-    });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t x, std::size_t y)
+              { return worldBounds[x].min.x() < worldBounds[y].min.x(); });
     std::vector<ObjectPair> pairs;
     for (std::size_t i = 0; i < order.size(); ++i)
     {

@@ -1,6 +1,6 @@
+#include <array>
 #include <simox/collision/brute_force.hpp>
 #include <simox/collision/triangle_tests.hpp>
-#include <array>
 #include <vector>
 
 namespace simox::collision

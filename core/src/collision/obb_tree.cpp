@@ -98,14 +98,14 @@ struct Builder
         mean /= static_cast<double>(end - begin);
         auto first = order.begin() + static_cast<std::ptrdiff_t>(begin);
         auto last = order.begin() + static_cast<std::ptrdiff_t>(end);
-        auto middle = std::partition(
-            first, last, [&](std::int32_t t) { return axis.dot(centroids[t]) < mean; });
+        auto middle = std::partition(first, last,
+                                     [&](std::int32_t t) { return axis.dot(centroids[t]) < mean; });
         if (middle == first || middle == last)
         {
             middle = first + (last - first) / 2;
-            std::nth_element(first, middle, last, [&](std::int32_t x, std::int32_t y) {
-                return axis.dot(centroids[x]) < axis.dot(centroids[y]);
-            });
+            std::nth_element(first, middle, last,
+                             [&](std::int32_t x, std::int32_t y)
+                             { return axis.dot(centroids[x]) < axis.dot(centroids[y]); });
         }
         const std::size_t split = static_cast<std::size_t>(middle - order.begin());
         const std::size_t children = nodes.size();

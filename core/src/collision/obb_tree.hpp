@@ -13,9 +13,9 @@ namespace simox::collision::pqp
 /// One oriented box of the tree, in the model's frame. Children are stored next to each other.
 struct ObbNode
 {
-    Eigen::Matrix3d axes;        ///< columns: the box axes, axes.col(0) the longest
+    Eigen::Matrix3d axes; ///< columns: the box axes, axes.col(0) the longest
     Eigen::Vector3d center;
-    Eigen::Vector3d halfExtents; ///< along axes.col(0..2)
+    Eigen::Vector3d halfExtents;  ///< along axes.col(0..2)
     std::int32_t firstChild = -1; ///< -1 for a leaf; else children firstChild, firstChild + 1
     std::int32_t triangle = -1;   ///< a leaf's triangle (index into ObbTree::triangles)
 

@@ -107,7 +107,8 @@ double boxDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative&
     // between the boxes approximates their closest pair; the gap along the direction between
     // the two points is another valid lower bound, and close to exact.
     auto clampToA = [&](const Eigen::Vector3d& x) { return x.cwiseMax(-ea).cwiseMin(ea); };
-    auto closestOnB = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d {
+    auto closestOnB = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d
+    {
         const Eigen::Vector3d local = (p.r.transpose() * (x - p.t)).cwiseMax(-eb).cwiseMin(eb);
         return p.t + p.r * local;
     };
@@ -120,8 +121,7 @@ double boxDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative&
     if (length > 0.0)
     {
         direction /= length;
-        const double minB =
-            direction.dot(p.t) - (p.r.transpose() * direction).cwiseAbs().dot(eb);
+        const double minB = direction.dot(p.t) - (p.r.transpose() * direction).cwiseAbs().dot(eb);
         const double maxA = direction.cwiseAbs().dot(ea);
         gap = std::max(gap, minB - maxA);
     }
@@ -213,7 +213,8 @@ DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relati
         {
             const ObbTree::Triangle bInA = rel.apply(tb.triangles[b.triangle]);
             Eigen::Vector3d onA, onB;
-            const double d = triangleDistance(ta.triangles[a.triangle].data(), bInA.data(), onA, onB);
+            const double d =
+                triangleDistance(ta.triangles[a.triangle].data(), bInA.data(), onA, onB);
             if (d < search.best || (!found && d <= search.best))
             {
                 found = true;
@@ -336,9 +337,8 @@ DistanceResult PqpBackend::doDistance(const CollisionModel& a, const Eigen::Isom
     if (ta.nodes.empty() || tb.nodes.empty())
         return result;
     const Relative rel(poseA, poseB);
-    const double cutoff = std::isnan(request.upperBound)
-                              ? std::numeric_limits<double>::infinity()
-                              : request.upperBound;
+    const double cutoff = std::isnan(request.upperBound) ? std::numeric_limits<double>::infinity()
+                                                         : request.upperBound;
     const DistanceSearch search = searchDistance(ta, tb, rel, 0.0, cutoff);
     result.distance = search.best;
     result.pointOnA = poseA * search.onA;

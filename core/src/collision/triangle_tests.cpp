@@ -49,8 +49,7 @@ bool segmentCrossesTriangle(const Vec3& p, const Vec3& q, const Vec3 t[3], const
 }
 
 // The foot of `p` on the triangle's plane, when it lies inside the triangle.
-bool projectsInside(const Vec3& p, const Vec3 t[3], const Vec3& normal, double normalSq,
-                    Vec3& foot)
+bool projectsInside(const Vec3& p, const Vec3 t[3], const Vec3& normal, double normalSq, Vec3& foot)
 {
     for (int i = 0; i < 3; ++i)
     {

@@ -1,7 +1,8 @@
 // The `bullet` collision backend: Bullet's GImpact box trees (btGImpactQuantizedBvh, traversed
-// with Bullet's box-box test) give the candidate triangle pairs; Bullet's GJK (btGjkPairDetector, zero margins, EPA for
-// penetration) decides each pair and measures its distance. Bullet has no mesh-mesh distance
-// query, so distance is a branch and bound over the two box trees with GJK at the leaves.
+// with Bullet's box-box test) give the candidate triangle pairs; Bullet's GJK (btGjkPairDetector,
+// zero margins, EPA for penetration) decides each pair and measures its distance. Bullet has no
+// mesh-mesh distance query, so distance is a branch and bound over the two box trees with GJK at
+// the leaves.
 
 #include <BulletCollision/CollisionShapes/btTriangleMesh.h>
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
@@ -53,7 +54,10 @@ btTransform toBullet(const Eigen::Isometry3d& pose)
                        btVector3(t.x(), t.y(), t.z()));
 }
 
-Eigen::Vector3d toEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+Eigen::Vector3d toEigen(const btVector3& v)
+{
+    return Eigen::Vector3d(v.x(), v.y(), v.z());
+}
 
 struct PairDistance
 {
@@ -216,21 +220,21 @@ class BulletBackend final : public CollisionBackend
         const btTransform ta = toBullet(poseA);
         const btTransform tb = toBullet(poseB);
         const btTransform bInA = ta.inverse() * tb;
-        auto bound = [&](int na, int nb) {
+        auto bound = [&](int na, int nb)
+        {
             btAABB boxA, boxB;
             ba.getNodeBound(na, boxA);
             bb.getNodeBound(nb, boxB);
             boxB.appy_transform(bInA);
-            const btVector3 gap(std::max({0.0, boxA.m_min.x() - boxB.m_max.x(),
-                                                      boxB.m_min.x() - boxA.m_max.x()}),
-                                            std::max({0.0, boxA.m_min.y() - boxB.m_max.y(),
-                                                      boxB.m_min.y() - boxA.m_max.y()}),
-                                            std::max({0.0, boxA.m_min.z() - boxB.m_max.z(),
-                                                      boxB.m_min.z() - boxA.m_max.z()}));
+            const btVector3 gap(
+                std::max({0.0, boxA.m_min.x() - boxB.m_max.x(), boxB.m_min.x() - boxA.m_max.x()}),
+                std::max({0.0, boxA.m_min.y() - boxB.m_max.y(), boxB.m_min.y() - boxA.m_max.y()}),
+                std::max({0.0, boxA.m_min.z() - boxB.m_max.z(), boxB.m_min.z() - boxA.m_max.z()}));
             // Quantized boxes are rounded; shrink the bound a little so it stays a lower bound.
             return std::max(0.0, static_cast<double>(gap.length()) - 1e-6);
         };
-        auto extent = [](const btGImpactQuantizedBvh& tree, int node) {
+        auto extent = [](const btGImpactQuantizedBvh& tree, int node)
+        {
             btAABB box;
             tree.getNodeBound(node, box);
             return static_cast<double>((box.m_max - box.m_min).length());

@@ -86,9 +86,10 @@ class FclBackend final : public CollisionBackend
             else if (const auto* cylinder = std::get_if<geometry::Cylinder>(&primitive.shape))
             {
                 // FCL's cylinder axis is z; Simox's (Coin's) is y.
-                part.geometry = std::make_shared<fcl::Cylinderd>(cylinder->radius, cylinder->height);
-                part.pose = primitive.pose *
-                            Eigen::AngleAxisd(-M_PI / 2.0, Eigen::Vector3d::UnitX());
+                part.geometry =
+                    std::make_shared<fcl::Cylinderd>(cylinder->radius, cylinder->height);
+                part.pose =
+                    primitive.pose * Eigen::AngleAxisd(-M_PI / 2.0, Eigen::Vector3d::UnitX());
             }
             part.geometry->computeLocalAABB();
             model->parts.push_back(part);
@@ -115,8 +116,8 @@ class FclBackend final : public CollisionBackend
             for (const FclPart& pb : mb.parts)
             {
                 fcl::CollisionResultd fclResult;
-                fcl::collide(pa.geometry.get(), poseA * pa.pose, pb.geometry.get(),
-                             poseB * pb.pose, fclRequest, fclResult);
+                fcl::collide(pa.geometry.get(), poseA * pa.pose, pb.geometry.get(), poseB * pb.pose,
+                             fclRequest, fclResult);
                 if (!fclResult.isCollision())
                     continue;
                 result.collision = true;

@@ -11,7 +11,8 @@ namespace simox::collision
 /// leaf, built top-down by splitting along the longest axis at the mean. Overlap: separating
 /// axis test per box pair, exact triangle test at the leaves. Distance: the same tree with
 /// box-distance lower bounds (face axes and approximate closest points) for pruning, nearer
-/// child pairs first, exact triangle distance at the leaves. Models are immutable, queries are const and lock free.
+/// child pairs first, exact triangle distance at the leaves. Models are immutable, queries are
+/// const and lock free.
 class SIMOX_CORE_EXPORT PqpBackend : public CollisionBackend
 {
   public:

@@ -55,8 +55,14 @@ CDManager::CDManager(CollisionCheckerPtr checker)
 {
 }
 
-void CDManager::addCollisionModel(const SceneObjectSetPtr& set) { sets_.push_back(groupOf(set)); }
-void CDManager::addCollisionModel(const RobotNodeSetPtr& set) { sets_.push_back(groupOf(set)); }
+void CDManager::addCollisionModel(const SceneObjectSetPtr& set)
+{
+    sets_.push_back(groupOf(set));
+}
+void CDManager::addCollisionModel(const RobotNodeSetPtr& set)
+{
+    sets_.push_back(groupOf(set));
+}
 void CDManager::addCollisionModel(const SceneObjectPtr& object)
 {
     sets_.push_back(groupOf(object));

@@ -104,16 +104,16 @@ CollisionCheckerPtr CollisionChecker::fromConfig(const simox::plugin::Config& co
 CollisionCheckerPtr CollisionChecker::getGlobalCollisionChecker()
 {
     // The manual's one shared default; built once, thread-safe by the static's initialisation.
-    static const CollisionCheckerPtr global = fromConfig(
-        simox::plugin::loadConfig(simox::plugin::ConfigSearch::fromEnvironment()));
+    static const CollisionCheckerPtr global =
+        fromConfig(simox::plugin::loadConfig(simox::plugin::ConfigSearch::fromEnvironment()));
     return global;
 }
 
 void CollisionChecker::setSecurityMargin(double mm)
 {
     if (!(mm >= 0.0) || !std::isfinite(mm))
-        throw VirtualRobotException("CollisionChecker: expected a finite security margin >= 0, got " +
-                                    std::to_string(mm));
+        throw VirtualRobotException(
+            "CollisionChecker: expected a finite security margin >= 0, got " + std::to_string(mm));
     securityMargin_ = mm;
 }
 
@@ -209,9 +209,8 @@ float CollisionChecker::calculateDistance(const CollisionModelPtr& model1,
 {
     const auto a = getBackendModel(model1);
     const auto b = getBackendModel(model2);
-    const simox::collision::DistanceResult result =
-        backend_->distance(*a, toIsometry(model1->getGlobalPose()), *b,
-                           toIsometry(model2->getGlobalPose()), {});
+    const simox::collision::DistanceResult result = backend_->distance(
+        *a, toIsometry(model1->getGlobalPose()), *b, toIsometry(model2->getGlobalPose()), {});
     p1 = result.pointOnA.cast<float>();
     p2 = result.pointOnB.cast<float>();
     return static_cast<float>(result.distance);
@@ -290,8 +289,7 @@ float CollisionChecker::calculateDistance(const SceneObjectPtr& object,
     return calculateDistance(collisionModelsOf(object), collisionModelsOf(objects));
 }
 
-void CollisionChecker::getContacts(const MathTools::Plane& plane,
-                                   const CollisionModelPtr& colModel,
+void CollisionChecker::getContacts(const MathTools::Plane& plane, const CollisionModelPtr& colModel,
                                    std::vector<MathTools::ContactPoint>& points, float maxDist)
 {
     if (!colModel)
