@@ -141,3 +141,59 @@ TEST(RobotIoShared, RobotsAreFoundThroughTheDataPathWithALeadingSlash)
 }
 
 } // namespace
+
+namespace
+{
+// Robots get their meshes through the mesh loaders: ArmarIII's .iv files need the coin plugin
+// (built in this tree; the test environment points SIMOX_PLUGIN_PATH at it).
+TEST(RobotIoShared, ArmarIIIFullLoadBuildsCollisionModelsAndBoxCentreCoM)
+{
+    SIMOX_REQUIRE_SHARED("data/simox/robots/ArmarIII/ArmarIII.xml");
+    const char* pluginPath = std::getenv("SIMOX_PLUGIN_PATH");
+    if (!pluginPath || !fs::exists(fs::path(pluginPath) / "libsimox-mesh-loader-coin.so"))
+        GTEST_SKIP() << "the coin mesh-loader plugin is not built (needed for ArmarIII's .iv meshes)";
+    std::vector<Warning> warnings;
+    const auto model = test::loadQuietly(test::sharedPath("data/simox/robots/ArmarIII/ArmarIII.xml").string(), &warnings);
+    for (const Warning& w : warnings)
+        ADD_FAILURE() << w.toString();
+
+    // Every node whose file gives it a <CollisionModel> has triangles.
+    std::size_t withCollision = 0;
+    for (const model::Node& n : model->nodes())
+    {
+        if (!n.collision.present)
+            continue;
+        ++withCollision;
+        EXPECT_TRUE(n.collision.hasMesh()) << n.name;
+    }
+    std::size_t declared = 0;
+    for (const auto& e : fs::directory_iterator(test::sharedPath("data/simox/robots/ArmarIII")))
+    {
+        const std::string name = e.path().filename().string();
+        if (name == "ArmarIII.xml" || name == "ArmarIII-Head.xml" || name.rfind("ArmarIII-Right", 0) == 0 ||
+            name.rfind("ArmarIII-Left", 0) == 0)
+        {
+            static const std::regex tag(R"(<\s*CollisionModel[\s>])", std::regex::icase);
+            declared += countMatches(withoutComments(readText(e.path())), tag);
+        }
+    }
+    EXPECT_EQ(withCollision, declared);
+
+    // CoM location="VisualizationBBoxCenter": the centre of the collision mesh's box.
+    std::size_t checked = 0;
+    for (const model::Node& n : model->nodes())
+    {
+        if (n.physics.comLocation != model::Physics::CoMLocation::VisualizationBBoxCenter || !n.collision.hasMesh())
+            continue;
+        Eigen::Vector3f lo = n.collision.mesh->vertices.front(), hi = lo;
+        for (const Eigen::Vector3f& v : n.collision.mesh->vertices)
+        {
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+        }
+        EXPECT_LT((n.physics.localCoM - ((lo + hi) * 0.5f).cast<double>()).norm(), 1e-3) << n.name;
+        ++checked;
+    }
+    EXPECT_GT(checked, 0u);
+}
+} // namespace
