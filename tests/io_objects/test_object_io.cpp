@@ -1,6 +1,6 @@
 // ObjectIO: every shipped object file, grasps, round trips and bad input (spec 6, 7, 11).
 
-#include "io_test_helpers.hpp"
+#include "xml_file_text.hpp"
 
 #include <shared_data.hpp>
 

@@ -3,42 +3,16 @@
 
 #include "robot_test_support.hpp"
 #include "shared_data.hpp"
+#include "xml_file_text.hpp"
 
 #include <VirtualRobot/RuntimeEnvironment.h>
 
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 namespace
 {
 namespace fs = std::filesystem;
 using namespace simox;
-
-std::string readText(const fs::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string withoutComments(const std::string& text)
-{
-    std::string out;
-    std::size_t pos = 0;
-    while (true)
-    {
-        const std::size_t open = text.find("<!--", pos);
-        if (open == std::string::npos)
-            break;
-        out.append(text, pos, open - pos);
-        const std::size_t close = text.find("-->", open + 4);
-        pos = close == std::string::npos ? text.size() : close + 3;
-    }
-    out.append(text, pos, std::string::npos);
-    return out;
-}
 
 std::size_t countMatches(const std::string& text, const std::regex& re)
 {
@@ -60,7 +34,7 @@ TextCounts countInText(const fs::path& file)
     static const std::regex nodeSet(R"(<\s*(RobotNodeSet|ModelNodeSet)[\s>])", icase);
     static const std::regex eef(R"(<\s*Endeffector[\s>])", icase);
     static const std::regex import(R"(<\s*ChildFromRobot\s*>\s*<\s*File[^>]*>([^<]+)<)", icase);
-    const std::string text = withoutComments(readText(file));
+    const std::string text = test::withoutComments(test::readText(file));
     TextCounts c{countMatches(text, node), countMatches(text, joint), countMatches(text, nodeSet),
                  countMatches(text, eef)};
     for (auto it = std::sregex_iterator(text.begin(), text.end(), import); it != std::sregex_iterator(); ++it)
@@ -174,7 +148,7 @@ TEST(RobotIoShared, ArmarIIIFullLoadBuildsCollisionModelsAndBoxCentreCoM)
             name.rfind("ArmarIII-Left", 0) == 0)
         {
             static const std::regex tag(R"(<\s*CollisionModel[\s>])", std::regex::icase);
-            declared += countMatches(withoutComments(readText(e.path())), tag);
+            declared += countMatches(test::withoutComments(test::readText(e.path())), tag);
         }
     }
     EXPECT_EQ(withCollision, declared);

@@ -1,7 +1,7 @@
 // SceneIO: every shipped scene, the manual's 3.1.11 scene, round trips and bad input (spec 8, 9,
 // 11).
 
-#include "../io_objects/io_test_helpers.hpp"
+#include "xml_file_text.hpp"
 
 #include <shared_data.hpp>
 

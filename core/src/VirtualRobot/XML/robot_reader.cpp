@@ -466,33 +466,18 @@ void RobotReader::readChildFromRobot(const Element& e, RobotModelBuilder::NodeEn
 
 void RobotReader::readNodeSet(const Element& e, RobotModelBuilder& builder)
 {
+    NodeSetTag tag = parseNodeSetTag(e);
     RobotModelBuilder::NodeSetEntry set;
     set.sourceFile = e.file();
     set.sourceLine = e.line();
-    std::vector<std::string> seen;
-    for (const Attribute& a : e.attributes())
-    {
-        const std::string n = toLower(a.name);
-        if (std::find(seen.begin(), seen.end(), n) != seen.end())
-            fail(e, a, "<" + e.name() + "> has attribute '" + a.name + "' twice");
-        seen.push_back(n);
-        if (n == "name")
-            set.name = a.value;
-        else if (n == "kinematicroot")
-            set.kinematicRoot = a.value;
-        else if (n == "tcp")
-            set.tcp = a.value;
-    }
+    set.name = std::move(tag.name);
+    set.kinematicRoot = std::move(tag.kinematicRoot);
+    set.tcp = std::move(tag.tcp);
+    set.nodeNames = std::move(tag.nodeNames);
     if (set.name.empty())
     {
         set.name = builder.type() + "_RobotNodeSet_" + std::to_string(unnamedSetCounter_++);
         warn(warnings_, e, "<" + e.name() + "> without a name: calling it '" + set.name + "'");
-    }
-    for (const auto& cp : e.children())
-    {
-        if (!cp->is("node"))
-            fail(*cp, "<" + cp->name() + "> not supported in <" + e.name() + " name='" + set.name + "'> (expected <Node>)");
-        set.nodeNames.push_back(requireAttribute(*cp, "name").value);
     }
     builder.addNodeSet(std::move(set));
 }

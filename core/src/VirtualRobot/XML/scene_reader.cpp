@@ -188,22 +188,11 @@ class SceneReader
 
     NodeSetSpec readNodeSet(const Element& e, const RobotModel& model, const std::string& where)
     {
+        NodeSetTag tag = parseNodeSetTag(e);
         NodeSetSpec set;
-        std::string kinematicRoot, tcp;
-        std::vector<std::string> seen;
-        for (const Attribute& a : e.attributes())
-        {
-            const std::string n = toLower(a.name);
-            if (std::find(seen.begin(), seen.end(), n) != seen.end())
-                fail(e, a, "<" + e.name() + "> has attribute '" + a.name + "' twice");
-            seen.push_back(n);
-            if (n == "name")
-                set.name = a.value;
-            else if (n == "kinematicroot")
-                kinematicRoot = a.value;
-            else if (n == "tcp")
-                tcp = a.value;
-        }
+        set.name = tag.name;
+        const std::string& kinematicRoot = tag.kinematicRoot;
+        const std::string& tcp = tag.tcp;
         if (set.name.empty())
         {
             set.name = model.type() + "_RobotNodeSet_" + std::to_string(unnamedSetCounter_++);
@@ -222,12 +211,8 @@ class SceneReader
                      what + ": " + role + " <" + name + "> is not present in the current robot");
             return i;
         };
-        for (const auto& cp : e.children())
-        {
-            if (!cp->is("node"))
-                fail(*cp, "<" + cp->name() + "> not supported in " + what + " (expected <Node>)");
-            set.nodes.push_back(resolve(*cp, requireAttribute(*cp, "name").value, "node"));
-        }
+        for (std::size_t k = 0; k < tag.nodes.size(); ++k)
+            set.nodes.push_back(resolve(*tag.nodes[k], tag.nodeNames[k], "node"));
         set.kinematicRoot = model.root();
         if (!kinematicRoot.empty())
         {

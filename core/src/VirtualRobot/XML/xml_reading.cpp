@@ -547,6 +547,34 @@ GeometryTag parseGeometryTag(const Element& e, const PathContext& context, bool 
     return tag;
 }
 
+NodeSetTag parseNodeSetTag(const Element& e)
+{
+    NodeSetTag tag;
+    std::vector<std::string> seen;
+    for (const Attribute& a : e.attributes())
+    {
+        const std::string n = toLower(a.name);
+        if (std::find(seen.begin(), seen.end(), n) != seen.end())
+            fail(e, a, "<" + e.name() + "> has attribute '" + a.name + "' twice");
+        seen.push_back(n);
+        if (n == "name")
+            tag.name = a.value;
+        else if (n == "kinematicroot")
+            tag.kinematicRoot = a.value;
+        else if (n == "tcp")
+            tag.tcp = a.value;
+    }
+    for (const auto& child : e.children())
+    {
+        if (!child->is("node"))
+            fail(*child, "<" + child->name() + "> not supported in <" + e.name() + " name='" + tag.name +
+                             "'> (expected <Node>)");
+        tag.nodeNames.push_back(requireAttribute(*child, "name").value);
+        tag.nodes.push_back(child.get());
+    }
+    return tag;
+}
+
 std::string formatNumber(double value)
 {
     char buffer[64];

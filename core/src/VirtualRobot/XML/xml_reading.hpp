@@ -102,6 +102,16 @@ struct GeometryTag
 GeometryTag parseGeometryTag(const Element& e, const PathContext& context, bool isVisualization,
                              const simox::WarningSink& warnings);
 
+/// The attributes and <Node> children of a <RobotNodeSet> as written (names not resolved).
+/// Throws for a duplicate attribute or a child other than <Node name>.
+struct NodeSetTag
+{
+    std::string name, kinematicRoot, tcp;
+    std::vector<const Element*> nodes; ///< the <Node> elements, in file order
+    std::vector<std::string> nodeNames;
+};
+NodeSetTag parseNodeSetTag(const Element& e);
+
 /// Writes `value` with enough digits to survive a round trip.
 std::string formatNumber(double value);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by the object and scene I/O tests: counts taken from a file's own text (so the
+// Helpers shared by the robot, object and scene I/O tests: counts taken from a file's own text (so the
 // expected numbers are never typed in by hand) and the line a piece of text is on.
 
 #include <VirtualRobot/VirtualRobotException.h>
