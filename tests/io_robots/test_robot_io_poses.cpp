@@ -186,3 +186,30 @@ TEST(RobotIoPoses, ChangingOneJointMovesOnlyItsSubtree)
 }
 
 } // namespace
+
+namespace
+{
+// setJointValues (one update of the covering subtree) equals setting the joints one by one, for a
+// chain (the fast path) and for a set spanning two branches (the general path).
+TEST(RobotIoPoses, SettingSeveralJointsEqualsSettingThemOneByOne)
+{
+    const auto model = simox::test::loadQuietly((simox::test::projectDataDir() / "robots/demo_arm/demo_arm.xml").string());
+    for (const char* setName : {"Arm", "Hand", "ArmHand"})
+    {
+        const simox::model::NodeSetSpec* set = model->findNodeSet(setName);
+        ASSERT_NE(set, nullptr) << setName;
+        Eigen::VectorXd values(static_cast<Eigen::Index>(set->nodes.size()));
+        for (Eigen::Index i = 0; i < values.size(); ++i)
+            values[i] = 0.3 + 0.1 * static_cast<double>(i);
+        simox::model::RobotData batch(*model), single(*model);
+        simox::model::setJointValues(*model, batch, set->nodes, values);
+        for (std::size_t i = 0; i < set->nodes.size(); ++i)
+            simox::model::setJointValue(*model, single, set->nodes[i], values[static_cast<Eigen::Index>(i)]);
+        for (std::size_t n = 0; n < model->numberOfNodes(); ++n)
+        {
+            EXPECT_TRUE(batch.globalPoses[n].isApprox(single.globalPoses[n], 1e-12)) << setName << " " << n;
+        }
+        EXPECT_TRUE(batch.q.isApprox(single.q)) << setName;
+    }
+}
+} // namespace

@@ -142,14 +142,34 @@ void setJointValues(const RobotModel& model, RobotData& data, const std::vector<
     THROW_VR_EXCEPTION_IF(static_cast<Eigen::Index>(nodes.size()) != values.size(),
                           "setJointValues: expected " + std::to_string(nodes.size()) +
                               " values, got " + std::to_string(values.size()));
+    for (NodeIndex n : nodes)
+        THROW_VR_EXCEPTION_IF(n < 0 || static_cast<std::size_t>(n) >= model.numberOfNodes(),
+                              "setJointValues: node index " + std::to_string(n) + " out of range");
+    if (!model.hasPropagations() && !nodes.empty())
+    {
+        // Common case, without allocation: a chain whose topmost node's subtree holds the rest.
+        NodeIndex top = nodes.front();
+        for (NodeIndex n : nodes)
+            top = std::min(top, n);
+        const NodeIndex end = model.node(top).subtreeEnd;
+        if (std::all_of(nodes.begin(), nodes.end(), [&](NodeIndex n) { return n < end; }))
+        {
+            for (std::size_t i = 0; i < nodes.size(); ++i)
+            {
+                const Node& n = model.node(nodes[i]);
+                if (n.jointIndex == kNoIndex)
+                    continue;
+                const double v = values[static_cast<Eigen::Index>(i)];
+                data.q[n.jointIndex] = data.enforceJointLimits ? applyJointLimits(n.joint, v) : v;
+            }
+            updateRange(model, data, top, end);
+            return;
+        }
+    }
     std::vector<NodeIndex> touched;
     touched.reserve(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i)
-    {
-        THROW_VR_EXCEPTION_IF(nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= model.numberOfNodes(),
-                              "setJointValues: node index " + std::to_string(nodes[i]) + " out of range");
         assignJointValue(model, data, nodes[i], values[static_cast<Eigen::Index>(i)], touched, 0);
-    }
     updateTouched(model, data, touched);
 }
 

@@ -178,6 +178,7 @@ std::shared_ptr<const RobotModel> RobotModelBuilder::build(
     for (Node& n : model->nodes_)
         for (JointPropagation& p : n.joint.propagations)
         {
+            model->hasPropagations_ = true;
             p.target = model->findNode(p.targetName);
             if (p.target == kNoIndex)
                 fail(n.sourceFile, n.sourceLine,

@@ -52,6 +52,9 @@ public:
     const EndEffectorSpec* findEndEffector(std::string_view name) const;
     const std::vector<SensorSpec>& sensors() const { return sensors_; }
 
+    /// True when some joint propagates its value to another (<PropagateJointValue>).
+    bool hasPropagations() const { return hasPropagations_; }
+
     /// True when `ancestor` is `node` or lies on the path from `node` to the root.
     bool isAncestorOrSelf(NodeIndex ancestor, NodeIndex node) const
     {
@@ -70,6 +73,7 @@ private:
     std::vector<NodeSetSpec> nodeSets_;
     std::vector<EndEffectorSpec> endEffectors_;
     std::vector<SensorSpec> sensors_;
+    bool hasPropagations_ = false;
 };
 
 using RobotModelPtr = std::shared_ptr<const RobotModel>;
