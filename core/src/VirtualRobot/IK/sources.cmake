@@ -7,3 +7,7 @@ target_sources(simox-core PRIVATE
 get_filename_component(SIMOX_MATHTOOLS_SOURCE ${CMAKE_CURRENT_LIST_DIR}/../MathTools.cpp ABSOLUTE)
 target_sources(simox-core PRIVATE ${SIMOX_MATHTOOLS_SOURCE})
 target_sources(simox-core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/HierarchicalIK.cpp)
+target_sources(simox-core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/CoMIK.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/SupportPolygon.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/FeetPosture.cpp)
