@@ -6,7 +6,12 @@
 #include <simox/model/kinematics.hpp>
 #include <simox/model/robot_data.hpp>
 
+#include <VirtualRobot/VirtualRobotException.h>
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 
 #include <string>
 #include <vector>

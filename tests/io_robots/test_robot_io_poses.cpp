@@ -213,3 +213,27 @@ TEST(RobotIoPoses, SettingSeveralJointsEqualsSettingThemOneByOne)
     }
 }
 } // namespace
+
+namespace
+{
+TEST(RobotIoPoses, NaNJointValuesAreRefusedAndLeaveTheDataUnchanged)
+{
+    const auto model = simox::test::loadQuietly((simox::test::projectDataDir() / "robots/demo_arm/demo_arm.xml").string());
+    simox::model::RobotData data(*model);
+    const simox::model::RobotData before = data;
+    const simox::model::NodeIndex joint2 = model->findNode("Joint2");
+    EXPECT_THROW(simox::model::setJointValue(*model, data, joint2, std::nan("")), VirtualRobot::VirtualRobotException);
+    const simox::model::NodeSetSpec* arm = model->findNodeSet("Arm");
+    Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(arm->nodes.size()));
+    values[0] = std::nan("");
+    EXPECT_THROW(simox::model::setJointValues(*model, data, arm->nodes, values), VirtualRobot::VirtualRobotException);
+    EXPECT_TRUE(data.q.isApprox(before.q));
+    for (std::size_t n = 0; n < model->numberOfNodes(); ++n)
+    {
+        EXPECT_TRUE(data.globalPoses[n].isApprox(before.globalPoses[n])) << n;
+    }
+    // Infinity clamps to the limit, as any value beyond it does.
+    simox::model::setJointValue(*model, data, joint2, std::numeric_limits<double>::infinity());
+    EXPECT_DOUBLE_EQ(simox::model::jointValue(*model, data, joint2), model->node(joint2).joint.limits.hi);
+}
+} // namespace

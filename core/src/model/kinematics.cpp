@@ -64,6 +64,14 @@ void updateRange(const RobotModel& model, RobotData& data, NodeIndex first, Node
     }
 }
 
+// A NaN would spread through every pose below the joint: refuse it where it enters.
+inline double checkedValue(const RobotModel& model, NodeIndex node, double value)
+{
+    if (std::isnan(value))
+        throw VirtualRobot::VirtualRobotException("joint value of node <" + model.node(node).name + "> is NaN");
+    return value;
+}
+
 // Sets a value (limits, propagation) without updating poses; records the touched nodes.
 void assignJointValue(const RobotModel& model, RobotData& data, NodeIndex node, double value,
                       std::vector<NodeIndex>& touched, int depth)
@@ -71,6 +79,7 @@ void assignJointValue(const RobotModel& model, RobotData& data, NodeIndex node, 
     const Node& n = model.node(node);
     if (n.jointIndex == kNoIndex)
         return;
+    checkedValue(model, node, value);
     data.q[n.jointIndex] = data.enforceJointLimits ? applyJointLimits(n.joint, value) : value;
     touched.push_back(node);
     // Propagation chains are short; the depth bound only guards against cycles in a model.
@@ -127,6 +136,7 @@ void setJointValue(const RobotModel& model, RobotData& data, NodeIndex node, dou
         return;
     if (n.joint.propagations.empty())
     {
+        checkedValue(model, node, value);
         data.q[n.jointIndex] = data.enforceJointLimits ? applyJointLimits(n.joint, value) : value;
         updateRange(model, data, node, n.subtreeEnd);
         return;
@@ -142,9 +152,13 @@ void setJointValues(const RobotModel& model, RobotData& data, const std::vector<
     THROW_VR_EXCEPTION_IF(static_cast<Eigen::Index>(nodes.size()) != values.size(),
                           "setJointValues: expected " + std::to_string(nodes.size()) +
                               " values, got " + std::to_string(values.size()));
-    for (NodeIndex n : nodes)
-        THROW_VR_EXCEPTION_IF(n < 0 || static_cast<std::size_t>(n) >= model.numberOfNodes(),
-                              "setJointValues: node index " + std::to_string(n) + " out of range");
+    // Everything is checked before anything is written, so a refused call changes nothing.
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+        THROW_VR_EXCEPTION_IF(nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= model.numberOfNodes(),
+                              "setJointValues: node index " + std::to_string(nodes[i]) + " out of range");
+        checkedValue(model, nodes[i], values[static_cast<Eigen::Index>(i)]);
+    }
     if (!model.hasPropagations() && !nodes.empty())
     {
         // Common case, without allocation: a chain whose topmost node's subtree holds the rest.
