@@ -21,7 +21,7 @@ target_compile_definitions(simox-core PRIVATE
   SIMOX_BUILD_PLUGIN_DIR="${SIMOX_BUILD_PLUGIN_DIR}")
 simox_project_target(simox-core)
 
-file(GLOB_RECURSE SIMOX_CORE_SOURCE_LISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/sources.cmake)
+file(GLOB_RECURSE SIMOX_CORE_SOURCE_LISTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/sources.cmake)
 list(SORT SIMOX_CORE_SOURCE_LISTS)
 foreach(list_file ${SIMOX_CORE_SOURCE_LISTS})
   include(${list_file})
