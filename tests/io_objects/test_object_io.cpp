@@ -1,5 +1,7 @@
 // ObjectIO: every shipped object file, grasps, round trips and bad input (spec 6, 7, 11).
 
+#include "pose_expectations.hpp"
+#include "temp_dir.hpp"
 #include "xml_file_text.hpp"
 
 #include <shared_data.hpp>
@@ -35,6 +37,8 @@ using simox::test::readText;
 
 namespace
 {
+using simox::test::expectPoseNear;
+using simox::test::TempDir;
 
 const fs::path kObjects = simox::test::testDataDir() / "objects";
 
@@ -46,34 +50,7 @@ ObjectIO::LoadOptions quietOptions(std::vector<simox::Warning>* warnings = nullp
     return options;
 }
 
-/// A temporary folder removed at the end of the test.
-struct TempDir
-{
-    fs::path path;
-    TempDir()
-    {
-        path = fs::temp_directory_path() /
-               ("simox_io_objects_" +
-                std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-};
 
-void expectPoseNear(const Eigen::Matrix4f& actual, const Eigen::Matrix4f& expected,
-                    double mm = 1e-4, double rad = 1e-6)
-{
-    EXPECT_LE((actual.block<3, 1>(0, 3) - expected.block<3, 1>(0, 3)).cwiseAbs().maxCoeff(), mm)
-        << "actual\n"
-        << actual << "\nexpected\n"
-        << expected;
-    EXPECT_LE((actual.block<3, 3>(0, 0) - expected.block<3, 3>(0, 0)).cwiseAbs().maxCoeff(), rad)
-        << "actual\n"
-        << actual << "\nexpected\n"
-        << expected;
-}
 
 std::string rootTagOf(const std::string& text)
 {

@@ -2,6 +2,7 @@
 
 #include "robot_test_support.hpp"
 #include "shared_data.hpp"
+#include "temp_dir.hpp"
 
 #include <VirtualRobot/VirtualRobotException.h>
 
@@ -13,23 +14,8 @@ namespace
 {
 namespace fs = std::filesystem;
 using VirtualRobot::VirtualRobotException;
+using simox::test::TempDir;
 
-struct TempDir
-{
-    fs::path path;
-    TempDir()
-    {
-        path = fs::temp_directory_path() / ("simox_robot_io_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-    std::string write(const std::string& name, const std::string& text) const
-    {
-        std::ofstream(path / name) << text;
-        return (path / name).string();
-    }
-};
 
 // Loads `xml` from a file and expects an exception at `line` whose message contains `fragment`.
 void expectError(const std::string& xml, int line, const std::string& fragment)

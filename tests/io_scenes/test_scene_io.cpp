@@ -1,6 +1,8 @@
 // SceneIO: every shipped scene, the manual's 3.1.11 scene, round trips and bad input (spec 8, 9,
 // 11).
 
+#include "pose_expectations.hpp"
+#include "temp_dir.hpp"
 #include "xml_file_text.hpp"
 
 #include <shared_data.hpp>
@@ -41,6 +43,8 @@ using simox::test::withoutComments;
 
 namespace
 {
+using simox::test::expectPoseNear;
+using simox::test::TempDir;
 
 const fs::path kScenes = simox::test::testDataDir() / "scenes";
 
@@ -52,33 +56,7 @@ SceneIO::LoadOptions quietOptions(RobotIO::RobotDescription description = RobotI
     return options;
 }
 
-struct TempDir
-{
-    fs::path path;
-    TempDir()
-    {
-        path = fs::temp_directory_path() /
-               ("simox_io_scenes_" +
-                std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-};
 
-void expectPoseNear(const Eigen::Matrix4f& actual, const Eigen::Matrix4f& expected,
-                    double mm = 1e-4, double rad = 1e-6)
-{
-    EXPECT_LE((actual.block<3, 1>(0, 3) - expected.block<3, 1>(0, 3)).cwiseAbs().maxCoeff(), mm)
-        << "actual\n"
-        << actual << "\nexpected\n"
-        << expected;
-    EXPECT_LE((actual.block<3, 3>(0, 0) - expected.block<3, 3>(0, 0)).cwiseAbs().maxCoeff(), rad)
-        << "actual\n"
-        << actual << "\nexpected\n"
-        << expected;
-}
 
 Eigen::Matrix4f translation(float x, float y, float z)
 {
