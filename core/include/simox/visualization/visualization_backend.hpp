@@ -1,44 +1,31 @@
 #pragma once
 
-#include <Eigen/Geometry>
-#include <cstdint>
-#include <memory>
-#include <simox/geometry/tri_mesh.hpp>
 #include <simox/plugin/guarded_call.hpp>
+#include <simox/visualization/camera.hpp>
+#include <simox/visualization/draw_list.hpp>
+#include <simox/visualization/image.hpp>
+
 #include <string>
-#include <vector>
 
 namespace simox::visualization
 {
 
-/// One mesh to draw, placed in the world (mm) and drawn in one colour.
-struct RenderItem
+/// What a picture looks like beyond its content.
+struct RenderOptions
 {
-    std::shared_ptr<const geometry::TriMesh> mesh;
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    geometry::Color color;
+    int width = 800;
+    int height = 600;
+    geometry::Color background{1.0f, 1.0f, 1.0f, 1.0f};
+    /// Multisampling; backends may ignore it where the context cannot do it.
+    int samples = 0;
 };
 
-/// A pinhole camera: `pose` maps camera to world coordinates; the camera looks along its +z
-/// axis with +y pointing down in the image (the OpenCV convention).
-struct Camera
-{
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    double verticalFieldOfViewDegrees = 45.0;
-    double nearPlane = 10.0;    // mm
-    double farPlane = 100000.0; // mm
-};
-
-/// Row-major 8-bit RGBA pixels, row 0 at the top.
-struct Image
-{
-    int width = 0;
-    int height = 0;
-    std::vector<std::uint8_t> rgba;
-};
-
-/// Plugin kind "visualization": draws meshes. Minimal on purpose (off-screen rendering for
-/// tests and tools); interactive viewers extend it in their own issue.
+/// Plugin kind "visualization": turns a DrawList into pixels without a window (tests, tools,
+/// `simox render`). Interactive viewing uses the backend's own scene graph (OSGVisualization,
+/// CoinVisualization) through the plugin's public headers.
+///
+/// render() may be called from any thread; a backend serialises its GL work internally if it
+/// must. It throws VirtualRobotException (naming the plugin) when no GL context can be had.
 class VisualizationBackend
 {
   public:
@@ -48,16 +35,13 @@ class VisualizationBackend
 
     virtual std::string name() const = 0;
 
-    /// Renders `items` seen from `camera` into a width x height image.
-    Image render(const std::vector<RenderItem>& items, const Camera& camera, int width, int height)
+    Image render(const DrawList& content, const Camera& camera, const RenderOptions& options)
     {
-        return plugin::guardedCall(kPluginKind, name(),
-                                   [&] { return doRender(items, camera, width, height); });
+        return plugin::guardedCall(kPluginKind, name(), [&] { return doRender(content, camera, options); });
     }
 
   protected:
-    virtual Image doRender(const std::vector<RenderItem>& items, const Camera& camera, int width,
-                           int height) = 0;
+    virtual Image doRender(const DrawList& content, const Camera& camera, const RenderOptions& options) = 0;
 };
 
 } // namespace simox::visualization

@@ -1,0 +1,150 @@
+#include <simox/visualization/headless_display.hpp>
+
+#include <VirtualRobot/VirtualRobotException.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <mutex>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace simox::visualization
+{
+
+namespace
+{
+
+// One server per process: $DISPLAY is process-wide, so handles share it (see the header).
+std::mutex& displayMutex()
+{
+    static std::mutex mutex;
+    return mutex;
+}
+
+std::weak_ptr<HeadlessDisplay>& sharedDisplay()
+{
+    static std::weak_ptr<HeadlessDisplay> display;
+    return display;
+}
+
+[[noreturn]] void fail(const std::string& why)
+{
+    throw VirtualRobot::VirtualRobotException("no X display for rendering: " + why);
+}
+
+} // namespace
+
+bool HeadlessDisplay::isReachable(const std::string& display)
+{
+    if (display.empty())
+        return false;
+    if (display[0] != ':')
+        return true; // host:N over TCP: let the GL layer find out
+    const int number = std::atoi(display.c_str() + 1);
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    if (fd < 0)
+        return false;
+    sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    std::snprintf(address.sun_path, sizeof(address.sun_path), "/tmp/.X11-unix/X%d", number);
+    const bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
+    ::close(fd);
+    return ok;
+}
+
+std::shared_ptr<HeadlessDisplay> HeadlessDisplay::acquire(double timeoutSeconds)
+{
+    std::lock_guard<std::mutex> lock(displayMutex());
+    if (std::shared_ptr<HeadlessDisplay> existing = sharedDisplay().lock())
+        return existing;
+
+    std::shared_ptr<HeadlessDisplay> display(new HeadlessDisplay());
+    if (const char* current = std::getenv("DISPLAY"))
+    {
+        display->previousDisplay_ = current;
+        display->hadPreviousDisplay_ = true;
+        if (isReachable(current))
+        {
+            display->name_ = current;
+            sharedDisplay() = display;
+            return display;
+        }
+    }
+
+    // Xvfb writes the display number it picked to the descriptor given by -displayfd.
+    int pipeFds[2];
+    if (::pipe(pipeFds) != 0)
+        fail(std::string("pipe: ") + std::strerror(errno));
+    ::fcntl(pipeFds[0], F_SETFD, FD_CLOEXEC);
+    const std::string fdText = std::to_string(pipeFds[1]);
+    const char* argv[] = {"Xvfb", "-displayfd", fdText.c_str(), "-screen", "0", "1920x1080x24",
+                          "-nolisten", "tcp", "-noreset", nullptr};
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    const int spawned = ::posix_spawnp(&pid, "Xvfb", &actions, nullptr, const_cast<char* const*>(argv), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(pipeFds[1]);
+    if (spawned != 0)
+    {
+        ::close(pipeFds[0]);
+        fail(std::string(display->hadPreviousDisplay_ ? "$DISPLAY (" + display->previousDisplay_ + ") does not answer"
+                                                      : "$DISPLAY is not set") +
+             " and Xvfb could not be started (" + std::strerror(spawned) + "; install the Debian package xvfb)");
+    }
+
+    std::string number;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
+    while (number.empty() || number.back() != '\n')
+    {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        pollfd waitFor{pipeFds[0], POLLIN, 0};
+        if (left.count() <= 0 || ::poll(&waitFor, 1, static_cast<int>(left.count())) <= 0)
+            break;
+        char buffer[16];
+        const ssize_t n = ::read(pipeFds[0], buffer, sizeof(buffer));
+        if (n <= 0)
+            break;
+        number.append(buffer, static_cast<std::size_t>(n));
+    }
+    ::close(pipeFds[0]);
+    if (number.empty() || number.back() != '\n')
+    {
+        ::kill(pid, SIGTERM);
+        ::waitpid(pid, nullptr, 0);
+        fail("Xvfb did not report a display within " + std::to_string(timeoutSeconds) + " s");
+    }
+    number.pop_back();
+    display->name_ = ":" + number;
+    display->serverPid_ = pid;
+    ::setenv("DISPLAY", display->name_.c_str(), 1);
+    sharedDisplay() = display;
+    return display;
+}
+
+HeadlessDisplay::~HeadlessDisplay()
+{
+    if (serverPid_ <= 0)
+        return;
+    ::kill(serverPid_, SIGTERM);
+    ::waitpid(serverPid_, nullptr, 0);
+    if (hadPreviousDisplay_)
+        ::setenv("DISPLAY", previousDisplay_.c_str(), 1);
+    else
+        ::unsetenv("DISPLAY");
+}
+
+} // namespace simox::visualization

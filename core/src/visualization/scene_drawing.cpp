@@ -1,0 +1,129 @@
+#include <simox/visualization/scene_drawing.hpp>
+
+#include <VirtualRobot/Grasping/Grasp.h>
+#include <VirtualRobot/Grasping/GraspSet.h>
+#include <VirtualRobot/ManipulationObject.h>
+#include <VirtualRobot/Nodes/RobotNode.h>
+#include <VirtualRobot/Obstacle.h>
+#include <VirtualRobot/Robot.h>
+#include <VirtualRobot/Scene.h>
+#include <VirtualRobot/Visualization/VisualizationNode.h>
+#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/math/pose.hpp>
+
+namespace simox::visualization
+{
+
+namespace
+{
+
+Eigen::Isometry3d toIsometry(const Eigen::Matrix4f& m)
+{
+    return simox::math::fromMatrix4f(m);
+}
+
+void addObjectMesh(DrawList& list, const VirtualRobot::SceneObject& object, const DrawOptions& options,
+                   const std::string& name)
+{
+    const VirtualRobot::VisualizationNodePtr node = object.getVisualization(options.mode);
+    if (!node || node->getTriMeshModel()->empty())
+        return;
+    MeshItem item;
+    item.mesh = node->getTriMeshModel();
+    item.pose = toIsometry(node->getGlobalPose());
+    item.style = options.mode == VirtualRobot::SceneObject::CollisionData ? MeshStyle::Wireframe : MeshStyle::Shaded;
+    item.name = name;
+    list.meshes.push_back(std::move(item));
+}
+
+} // namespace
+
+void addRobot(DrawList& list, const VirtualRobot::Robot& robot, const DrawOptions& options)
+{
+    for (const VirtualRobot::RobotNodePtr& node : robot.getRobotNodes())
+    {
+        addObjectMesh(list, *node, options, robot.getName() + "/" + node->getName());
+        const simox::model::CoordinateAxisSpec& axis = node->getModelNode().coordinateAxis;
+        if (options.allFrames || (options.declaredFrames && axis.enabled))
+        {
+            FrameItem frame;
+            frame.pose = toIsometry(node->getGlobalPose());
+            frame.length = options.frameLength * (axis.enabled ? axis.scaling : 1.0);
+            frame.label = axis.enabled && !axis.text.empty() ? axis.text : node->getName();
+            list.frames.push_back(std::move(frame));
+        }
+    }
+}
+
+void addSceneObject(DrawList& list, const VirtualRobot::SceneObject& object, const DrawOptions& options)
+{
+    addObjectMesh(list, object, options, object.getName());
+}
+
+void addScene(DrawList& list, const VirtualRobot::Scene& scene, const DrawOptions& options)
+{
+    for (const VirtualRobot::RobotPtr& robot : scene.getRobots())
+        addRobot(list, *robot, options);
+    for (const VirtualRobot::ObstaclePtr& obstacle : scene.getObstacles())
+        addSceneObject(list, *obstacle, options);
+    for (const VirtualRobot::ManipulationObjectPtr& object : scene.getManipulationObjects())
+        addSceneObject(list, *object, options);
+}
+
+void addGraspFrames(DrawList& list, const VirtualRobot::GraspSet& grasps, const Eigen::Matrix4f& objectPose,
+                    double frameLength)
+{
+    for (const VirtualRobot::GraspPtr& grasp : grasps.getGrasps())
+    {
+        FrameItem frame;
+        frame.pose = toIsometry(grasp->getTcpPoseGlobal(objectPose));
+        frame.length = frameLength;
+        frame.label = grasp->getName();
+        list.frames.push_back(std::move(frame));
+    }
+}
+
+void addHandAtGrasp(DrawList& list, const VirtualRobot::EndEffector& eef, const VirtualRobot::Grasp& grasp,
+                    const Eigen::Matrix4f& objectPose, const DrawOptions& options)
+{
+    const VirtualRobot::RobotPtr robot = eef.getRobot();
+    if (!robot)
+        throw VirtualRobot::VirtualRobotException("addHandAtGrasp: end effector '" + eef.getName() +
+                                                  "' has no robot");
+    const VirtualRobot::RobotPtr hand = robot->clone();
+    const VirtualRobot::EndEffectorPtr handEef = hand->getEndEffector(eef.getName());
+    if (!grasp.getPreshapeName().empty() && handEef->getPreshape(grasp.getPreshapeName()))
+        handEef->setPreshape(grasp.getPreshapeName());
+    if (!grasp.getConfiguration().empty())
+        hand->setJointValues(grasp.getConfiguration());
+    // Move the whole clone so that its TCP lands on the grasp's TCP pose.
+    const Eigen::Isometry3d target = toIsometry(grasp.getTcpPoseGlobal(objectPose));
+    const Eigen::Isometry3d tcp = toIsometry(handEef->getTcp()->getGlobalPose());
+    const Eigen::Isometry3d root = toIsometry(hand->getGlobalPose());
+    hand->setGlobalPose(simox::math::toMatrix4f(target * tcp.inverse() * root));
+    for (const VirtualRobot::RobotNodePtr& node : handEef->getAllNodes())
+        addObjectMesh(list, *node, options, hand->getName() + "/" + node->getName());
+}
+
+void addContacts(DrawList& list, const std::vector<VirtualRobot::EndEffector::ContactInfo>& contacts, double radius,
+                 const geometry::Color& color)
+{
+    for (const VirtualRobot::EndEffector::ContactInfo& contact : contacts)
+    {
+        PointItem point;
+        point.position = contact.contactPointObstacleGlobal.cast<double>();
+        point.radius = radius;
+        point.color = color;
+        list.points.push_back(point);
+        const Eigen::Vector3d approach = contact.approachDirectionGlobal.cast<double>();
+        if (approach.norm() > 1e-9)
+        {
+            LineItem line;
+            line.points = {point.position, point.position - approach.normalized() * radius * 5.0};
+            line.color = color;
+            list.lines.push_back(std::move(line));
+        }
+    }
+}
+
+} // namespace simox::visualization
