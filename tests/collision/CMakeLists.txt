@@ -1,9 +1,13 @@
 # Collision: exact primitives, the pqp backend against brute force, all backends against each
 # other and FCL's recorded answers, bad input, threads, the facade and the manual's 3.2.5.
 simox_add_test(test_collision
-  SOURCES test_triangle_tests.cpp test_pqp_backend.cpp test_broadphase.cpp test_bad_input.cpp)
-simox_add_test(test_collision_backends SOURCES test_backends_agree.cpp test_parallel.cpp)
-simox_add_test(test_collision_facade SOURCES test_collision_checker.cpp test_manual_collision.cpp)
+  SOURCES test_triangle_tests.cpp test_rss_distance.cpp test_pqp_backend.cpp test_broadphase.cpp
+          test_bad_input.cpp)
+simox_add_test(test_collision_backends
+  SOURCES test_backends_agree.cpp test_parallel.cpp test_contact_depth.cpp)
+simox_add_test(test_collision_facade
+  SOURCES test_collision_checker.cpp test_manual_collision.cpp test_self_collision_filter.cpp
+          test_close_actors.cpp)
 # The plugins must exist before the tests that compare backends run.
 foreach(plugin simox-collision-fcl simox-collision-bullet simox-mesh-loader-coin)
   if(TARGET ${plugin})

@@ -83,6 +83,7 @@ TEST(FacadeEndEffector, DefinitionPreshapesAndOpening)
     EXPECT_FLOAT_EQ(robot->getRobotNode("Finger")->getJointValue(),
                     0.0f); // direction > 0: lower limit
 
-    EXPECT_THROW(eef->closeActors(), VirtualRobotException);
-    EXPECT_THROW(eef->closeActors(SceneObjectPtr()), VirtualRobotException);
+    // Closing on nothing finds no contacts (tests/collision/test_close_actors.cpp tests closing).
+    EXPECT_TRUE(eef->closeActors().empty());
+    EXPECT_TRUE(eef->closeActors(SceneObjectPtr()).empty());
 }

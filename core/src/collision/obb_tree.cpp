@@ -2,7 +2,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <limits>
 #include <numeric>
+#include <utility>
 
 namespace simox::collision::pqp
 {
@@ -81,6 +83,56 @@ struct Builder
         node.axes = sortedAxes;
         node.halfExtents = 0.5 * (sortedHi - sortedLo);
         node.center = sortedAxes * (0.5 * (sortedHi + sortedLo));
+        fitRss(node, begin, end, sortedLo, sortedHi);
+    }
+
+    /// The RSS around the box's mid plane: radius the half thickness; the rectangle shrunk
+    /// along axis 0, then axis 1, as far as the sphere still reaches every vertex.
+    void fitRss(ObbNode& node, std::size_t begin, std::size_t end, const Eigen::Vector3d& lo,
+                const Eigen::Vector3d& hi) const
+    {
+        const double midZ = 0.5 * (lo[2] + hi[2]);
+        // A little slack so that rounding never leaves a vertex outside.
+        const double radius =
+            0.5 * (hi[2] - lo[2]) * (1.0 + 1e-12) + 1e-12 * hi.cwiseAbs().maxCoeff();
+        auto shrink = [&](int axis, double fromLo, double fromHi, auto&& reachAt)
+        {
+            double newLo = std::numeric_limits<double>::infinity();
+            double newHi = -newLo;
+            for (std::size_t i = begin; i < end; ++i)
+                for (const Eigen::Vector3d& v : triangles[order[i]])
+                {
+                    const Eigen::Vector3d p = node.axes.transpose() * v;
+                    const double reach = reachAt(p);
+                    newLo = std::min(newLo, p[axis] + reach);
+                    newHi = std::max(newHi, p[axis] - reach);
+                }
+            newLo = std::max(newLo, fromLo);
+            newHi = std::min(newHi, fromHi);
+            if (newLo > newHi)
+                newLo = newHi = 0.5 * (newLo + newHi);
+            return std::pair<double, double>(newLo, newHi);
+        };
+        const std::pair<double, double> range0 =
+            shrink(0, lo[0], hi[0],
+                   [&](const Eigen::Vector3d& p)
+                   {
+                       const double dz = p[2] - midZ;
+                       return std::sqrt(std::max(0.0, radius * radius - dz * dz));
+                   });
+        const double lo0 = range0.first, hi0 = range0.second;
+        const std::pair<double, double> range1 =
+            shrink(1, lo[1], hi[1],
+                   [&](const Eigen::Vector3d& p)
+                   {
+                       const double dz = p[2] - midZ;
+                       const double dx = std::max({0.0, lo0 - p[0], p[0] - hi0});
+                       return std::sqrt(std::max(0.0, radius * radius - dz * dz - dx * dx));
+                   });
+        const double lo1 = range1.first, hi1 = range1.second;
+        node.rssRadius = radius;
+        node.rssHalf = {0.5 * (hi0 - lo0), 0.5 * (hi1 - lo1)};
+        node.rssCenter = node.axes * Eigen::Vector3d(0.5 * (lo0 + hi0), 0.5 * (lo1 + hi1), midZ);
     }
 
     void build(std::size_t nodeIndex, std::size_t begin, std::size_t end)

@@ -10,12 +10,18 @@
 namespace simox::collision::pqp
 {
 
-/// One oriented box of the tree, in the model's frame. Children are stored next to each other.
+/// One node of the tree, in the model's frame: an oriented box (collision) and a rectangle
+/// swept sphere (distance) sharing the box's axes. Children are stored next to each other.
 struct ObbNode
 {
-    Eigen::Matrix3d axes; ///< columns: the box axes, axes.col(0) the longest
+    Eigen::Matrix3d axes; ///< columns: the box axes, axes.col(0) the longest, col(2) the shortest
     Eigen::Vector3d center;
-    Eigen::Vector3d halfExtents;  ///< along axes.col(0..2)
+    Eigen::Vector3d halfExtents; ///< along axes.col(0..2)
+    /// The RSS: the rectangle centred at rssCenter with half lengths rssHalf along axes.col(0)
+    /// and axes.col(1), swept by a sphere of radius rssRadius. It holds every vertex below.
+    Eigen::Vector3d rssCenter;
+    Eigen::Vector2d rssHalf;
+    double rssRadius = 0.0;
     std::int32_t firstChild = -1; ///< -1 for a leaf; else children firstChild, firstChild + 1
     std::int32_t triangle = -1;   ///< a leaf's triangle (index into ObbTree::triangles)
 
@@ -31,7 +37,8 @@ struct ObbTree : CollisionModel
     std::vector<ObbNode> nodes;      ///< nodes[0] is the root (when not empty)
 };
 
-/// Builds the tree top-down: each box from the covariance of its vertices, split along the box's
+/// Builds the tree top-down: each box from the covariance of its vertices, its RSS from the box
+/// (radius the half thickness, rectangle shrunk as far as the sphere allows), split along the box's
 /// longest axis at the mean of the triangle centroids (median when the mean splits nothing off).
 ObbTree buildObbTree(const geometry::TriMesh& mesh);
 

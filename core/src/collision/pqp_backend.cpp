@@ -1,9 +1,11 @@
 #include "obb_tree.hpp"
+#include <simox/collision/rss_distance.hpp>
 
 #include <VirtualRobot/VirtualRobotException.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <simox/collision/pqp_backend.hpp>
 #include <simox/collision/triangle_tests.hpp>
 #include <vector>
@@ -45,33 +47,28 @@ struct Relative
     }
 };
 
-/// Box b expressed in box a's frame.
-struct BoxPair
-{
-    Eigen::Matrix3d r;
-    Eigen::Vector3d t;
-    Eigen::Matrix3d absR;
-
-    BoxPair(const ObbNode& a, const ObbNode& b, const Relative& rel)
-    {
-        r.noalias() = a.axes.transpose() * (rel.rotation * b.axes);
-        t.noalias() = a.axes.transpose() * (rel.rotation * b.center + rel.translation - a.center);
-        // The epsilon keeps near-parallel edge axes from separating what touches.
-        absR = r.cwiseAbs().array() + 1e-12;
-    }
-};
-
 /// Separating axis test of Gottschalk et al.: the 3 + 3 face axes and the 9 edge-edge axes.
+/// B's rotation in A's box frame is built row by row while A's face axes are tested, so a pair
+/// separated along one of A's axes (the usual case deep in a traversal) skips most of it.
 bool boxesOverlap(const ObbNode& a, const ObbNode& b, const Relative& rel)
 {
-    const BoxPair p(a, b, rel);
+    const Eigen::Matrix3d axesB = rel.rotation * b.axes; // B's axes in A's model frame
+    const Eigen::Vector3d offset = rel.rotation * b.center + rel.translation - a.center;
     const Eigen::Vector3d& ea = a.halfExtents;
     const Eigen::Vector3d& eb = b.halfExtents;
+    Eigen::Matrix3d r, absR;
+    Eigen::Vector3d t;
     for (int i = 0; i < 3; ++i)
-        if (std::abs(p.t[i]) > ea[i] + eb.dot(p.absR.row(i)))
+    {
+        t[i] = a.axes.col(i).dot(offset);
+        r.row(i).noalias() = a.axes.col(i).transpose() * axesB;
+        // The epsilon keeps near-parallel edge axes from separating what touches.
+        absR.row(i) = r.row(i).cwiseAbs().array() + 1e-12;
+        if (std::abs(t[i]) > ea[i] + eb.dot(absR.row(i)))
             return false;
+    }
     for (int j = 0; j < 3; ++j)
-        if (std::abs(p.t.dot(p.r.col(j))) > ea.dot(p.absR.col(j)) + eb[j])
+        if (std::abs(t.dot(r.col(j))) > ea.dot(absR.col(j)) + eb[j])
             return false;
     for (int i = 0; i < 3; ++i)
     {
@@ -79,40 +76,52 @@ bool boxesOverlap(const ObbNode& a, const ObbNode& b, const Relative& rel)
         for (int j = 0; j < 3; ++j)
         {
             const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-            const double ra = ea[i1] * p.absR(i2, j) + ea[i2] * p.absR(i1, j);
-            const double rb = eb[j1] * p.absR(i, j2) + eb[j2] * p.absR(i, j1);
-            if (std::abs(p.t[i2] * p.r(i1, j) - p.t[i1] * p.r(i2, j)) > ra + rb)
+            const double ra = ea[i1] * absR(i2, j) + ea[i2] * absR(i1, j);
+            const double rb = eb[j1] * absR(i, j2) + eb[j2] * absR(i, j1);
+            if (std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j)) > ra + rb)
                 return false;
         }
     }
     return true;
 }
 
-/// A lower bound of the distance between two boxes: the larger of the gap along the 6 face
-/// axes and the gap along the direction between approximate closest points.
-double boxDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative& rel,
-                             double enough = std::numeric_limits<double>::infinity())
+/// A lower bound of the distance between two nodes' contents. Cheap parts first: the gaps
+/// along the boxes' six face axes and the projection gaps of the two RSS rectangles (same
+/// rotation, minus both radii). When those do not reach `enough` (the pair would be explored),
+/// alternating closest-point projection between the boxes approximates their closest pair, and
+/// the gap along the direction between the two points is a further bound, close to exact.
+double nodeDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative& rel,
+                              double enough = std::numeric_limits<double>::infinity())
 {
-    const BoxPair p(a, b, rel);
+    pqp::RectanglePair rss;
+    rss.r.noalias() = a.axes.transpose() * (rel.rotation * b.axes);
+    const Eigen::Matrix3d& r = rss.r;
+    const Eigen::Vector3d t =
+        a.axes.transpose() * (rel.rotation * b.center + rel.translation - a.center);
+    const Eigen::Matrix3d absR = r.cwiseAbs().array() + 1e-12;
     const Eigen::Vector3d& ea = a.halfExtents;
     const Eigen::Vector3d& eb = b.halfExtents;
     double gap = 0.0;
     for (int i = 0; i < 3; ++i)
-        gap = std::max(gap, std::abs(p.t[i]) - ea[i] - eb.dot(p.absR.row(i)));
+        gap = std::max(gap, std::abs(t[i]) - ea[i] - eb.dot(absR.row(i)));
     for (int j = 0; j < 3; ++j)
-        gap = std::max(gap, std::abs(p.t.dot(p.r.col(j))) - ea.dot(p.absR.col(j)) - eb[j]);
+        gap = std::max(gap, std::abs(t.dot(r.col(j))) - ea.dot(absR.col(j)) - eb[j]);
     if (gap >= enough)
-        return gap; // already prunes: the refinement below cannot change the decision
-    // Face axes underestimate edge and corner gaps. Alternating closest-point projection
-    // between the boxes approximates their closest pair; the gap along the direction between
-    // the two points is another valid lower bound, and close to exact.
+        return gap;
+    rss.t.noalias() =
+        a.axes.transpose() * (rel.rotation * b.rssCenter + rel.translation - a.rssCenter);
+    rss.halfA = a.rssHalf;
+    rss.halfB = b.rssHalf;
+    gap = std::max(gap, pqp::rectangleDistanceLowerBound(rss) - a.rssRadius - b.rssRadius);
+    if (gap >= enough)
+        return gap;
     auto clampToA = [&](const Eigen::Vector3d& x) { return x.cwiseMax(-ea).cwiseMin(ea); };
     auto closestOnB = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d
     {
-        const Eigen::Vector3d local = (p.r.transpose() * (x - p.t)).cwiseMax(-eb).cwiseMin(eb);
-        return p.t + p.r * local;
+        const Eigen::Vector3d local = (r.transpose() * (x - t)).cwiseMax(-eb).cwiseMin(eb);
+        return t + r * local;
     };
-    Eigen::Vector3d onA = clampToA(p.t);
+    Eigen::Vector3d onA = clampToA(t);
     Eigen::Vector3d onB = closestOnB(onA);
     onA = clampToA(onB); // a second round: more rounds cost more than they prune
     onB = closestOnB(onA);
@@ -121,7 +130,7 @@ double boxDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative&
     if (length > 0.0)
     {
         direction /= length;
-        const double minB = direction.dot(p.t) - (p.r.transpose() * direction).cwiseAbs().dot(eb);
+        const double minB = direction.dot(t) - (r.transpose() * direction).cwiseAbs().dot(eb);
         const double maxA = direction.cwiseAbs().dot(ea);
         gap = std::max(gap, minB - maxA);
     }
@@ -171,6 +180,21 @@ inline bool descendA(const ObbNode& a, const ObbNode& b)
     return !a.isLeaf() && (b.isLeaf() || a.size() >= b.size());
 }
 
+/// How far `t` reaches behind the plane of a face with outward unit normal `normal` through
+/// `onFace` (0 when it stays in front).
+double depthBehind(const ObbTree::Triangle& t, const Eigen::Vector3d& onFace,
+                   const Eigen::Vector3d& normal)
+{
+    double depth = 0.0;
+    for (const Eigen::Vector3d& v : t)
+        depth = std::max(depth, normal.dot(onFace - v));
+    return depth;
+}
+
+/// A contact of two intersecting triangles. Its depth is estimated from the two faces: how far
+/// one triangle reaches behind the other's face, taking the face that needs the shorter push
+/// (exact for flat faces larger than the overlap, as on boxes; on finely tessellated curved
+/// surfaces it sees only the two triangles and so underestimates). The normal is that face's.
 Contact contactOf(const ObbTree::Triangle& a, const ObbTree::Triangle& bInA,
                   const Eigen::Isometry3d& poseA)
 {
@@ -178,10 +202,27 @@ Contact contactOf(const ObbTree::Triangle& a, const ObbTree::Triangle& bInA,
     triangleDistance(a.data(), bInA.data(), onA, onB);
     Contact contact;
     contact.position = poseA * onA;
-    // B's outward normal points away from B; from A towards B is its opposite.
+    const Eigen::Vector3d normalA = (a[1] - a[0]).cross(a[2] - a[0]);
     const Eigen::Vector3d normalB = (bInA[1] - bInA[0]).cross(bInA[2] - bInA[0]);
-    if (normalB.squaredNorm() > 0.0)
-        contact.normal = -(poseA.linear() * normalB.normalized());
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    const Eigen::Vector3d unitA = normalA.squaredNorm() > 0.0 ? normalA.normalized() : normalA;
+    const Eigen::Vector3d unitB = normalB.squaredNorm() > 0.0 ? normalB.normalized() : normalB;
+    const double aBehindB =
+        normalB.squaredNorm() > 0.0 ? depthBehind(a, bInA[0], unitB) : kInfinity;
+    const double bBehindA =
+        normalA.squaredNorm() > 0.0 ? depthBehind(bInA, a[0], unitA) : kInfinity;
+    if (aBehindB <= bBehindA && aBehindB < kInfinity)
+    {
+        // A pokes through B's face: B's outward normal points from B to A, so A -> B is its
+        // opposite.
+        contact.normal = -(poseA.linear() * unitB);
+        contact.penetrationDepth = aBehindB;
+    }
+    else if (bBehindA < kInfinity)
+    {
+        contact.normal = poseA.linear() * unitA;
+        contact.penetrationDepth = bBehindA;
+    }
     return contact;
 }
 
@@ -200,7 +241,7 @@ DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relati
     DistanceSearch search;
     search.best = cutoff;
     PairStack stack;
-    stack.push({0, 0, boxDistanceLowerBound(ta.nodes[0], tb.nodes[0], rel)});
+    stack.push({0, 0, nodeDistanceLowerBound(ta.nodes[0], tb.nodes[0], rel)});
     bool found = false;
     while (!stack.empty())
     {
@@ -238,9 +279,9 @@ DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relati
             second = {pair.a, b.firstChild + 1, 0.0};
         }
         first.lowerBound =
-            boxDistanceLowerBound(ta.nodes[first.a], tb.nodes[first.b], rel, search.best);
+            nodeDistanceLowerBound(ta.nodes[first.a], tb.nodes[first.b], rel, search.best);
         second.lowerBound =
-            boxDistanceLowerBound(ta.nodes[second.a], tb.nodes[second.b], rel, search.best);
+            nodeDistanceLowerBound(ta.nodes[second.a], tb.nodes[second.b], rel, search.best);
         if (first.lowerBound > second.lowerBound)
             std::swap(first, second);
         // The nearer pair goes on top so that it is explored first and tightens the bound.

@@ -3,6 +3,7 @@
 target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/triangle_tests.cpp
   ${CMAKE_CURRENT_LIST_DIR}/obb_tree.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/rss_distance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pqp_backend.cpp
   ${CMAKE_CURRENT_LIST_DIR}/brute_force.cpp
   ${CMAKE_CURRENT_LIST_DIR}/broadphase.cpp)

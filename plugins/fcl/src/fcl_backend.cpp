@@ -10,6 +10,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <simox/collision/collision_backend.hpp>
+#include <simox/collision/triangle_tests.hpp>
 #include <simox/plugin/plugin_descriptor.hpp>
 
 namespace simox::collision
@@ -146,6 +147,35 @@ class FclBackend final : public CollisionBackend
     }
 
   private:
+    /// For two meshes FCL names the intersecting triangles (b1, b2): a common point of those
+    /// two is a witness on both surfaces, far cheaper than a second (collision) traversal.
+    static bool commonPointOfMeshes(const FclPart& pa, const Eigen::Isometry3d& poseA,
+                                    const FclPart& pb, const Eigen::Isometry3d& poseB,
+                                    const fcl::DistanceResultd& fclResult, DistanceResult& result)
+    {
+        using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
+        const auto* meshA = dynamic_cast<const Mesh*>(pa.geometry.get());
+        const auto* meshB = dynamic_cast<const Mesh*>(pb.geometry.get());
+        if (meshA == nullptr || meshB == nullptr || fclResult.b1 < 0 || fclResult.b2 < 0 ||
+            fclResult.b1 >= meshA->num_tris || fclResult.b2 >= meshB->num_tris)
+            return false;
+        auto worldTriangle = [](const Mesh& mesh, std::intptr_t index,
+                                const Eigen::Isometry3d& pose, Eigen::Vector3d(&out)[3])
+        {
+            const fcl::Triangle& triangle = mesh.tri_indices[index];
+            for (int k = 0; k < 3; ++k)
+                out[k] = pose * mesh.vertices[triangle[static_cast<std::size_t>(k)]];
+        };
+        Eigen::Vector3d triangleA[3], triangleB[3];
+        worldTriangle(*meshA, fclResult.b1, poseA * pa.pose, triangleA);
+        worldTriangle(*meshB, fclResult.b2, poseB * pb.pose, triangleB);
+        Eigen::Vector3d onA, onB;
+        if (triangleDistance(triangleA, triangleB, onA, onB) > 0.0)
+            return false;
+        result.pointOnA = result.pointOnB = onA;
+        return true;
+    }
+
     static DistanceResult distanceOf(const FclModel& ma, const Eigen::Isometry3d& poseA,
                                      const FclModel& mb, const Eigen::Isometry3d& poseB,
                                      bool nearestPoints)
@@ -165,7 +195,8 @@ class FclBackend final : public CollisionBackend
                     result.distance = d;
                     result.pointOnA = fclResult.nearest_points[0];
                     result.pointOnB = fclResult.nearest_points[1];
-                    if (d <= 0.0 && nearestPoints)
+                    if (d <= 0.0 && nearestPoints &&
+                        !commonPointOfMeshes(pa, poseA, pb, poseB, fclResult, result))
                     {
                         // FCL's nearest points of overlapping objects are not common points;
                         // a contact point is (it lies on both surfaces).

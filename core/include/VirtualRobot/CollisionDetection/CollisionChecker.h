@@ -9,6 +9,7 @@
 #include <simox/core/export.hpp>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace simox::plugin
@@ -103,6 +104,12 @@ class SIMOX_CORE_EXPORT CollisionChecker
 
     std::shared_ptr<const simox::collision::CollisionModel>
     backendModel(const std::shared_ptr<const simox::geometry::TriMesh>& mesh);
+    /// The cache entry of `mesh`, built on first use; the caller holds cacheMutex_.
+    const std::shared_ptr<const simox::collision::CollisionModel>&
+    cachedModel(const std::shared_ptr<const simox::geometry::TriMesh>& mesh);
+    /// Both backend models of one query under one lock, without reference counting.
+    std::pair<const simox::collision::CollisionModel*, const simox::collision::CollisionModel*>
+    backendModels(const CollisionModelPtr& model1, const CollisionModelPtr& model2);
 
     std::shared_ptr<const simox::collision::CollisionBackend> backend_;
     double securityMargin_ = 0.0;

@@ -13,9 +13,7 @@ namespace VirtualRobot
 
 /// An end effector of a robot (<Endeffector>): base, TCP, grasp centre point, static nodes,
 /// actors and preshapes. Owned by the robot.
-///
-/// closeActors() needs collision checking and is implemented by the collision issue; until then
-/// every closeActors overload throws VirtualRobotException.
+
 class SIMOX_CORE_EXPORT EndEffector
 {
   public:
@@ -69,13 +67,26 @@ class SIMOX_CORE_EXPORT EndEffector
 
     /// Moves every actor joint to its opening limit.
     void openActors();
-    /// Closes the actors until they collide (self-collisions and `obstacles`).
-    /// Not available yet: throws VirtualRobotException (collision issue).
+    /// Closes the actors until they collide, as Simox does: each round steps every moving
+    /// joint by `stepSize` * its direction (rad, or mm for prismatic joints) and tests its
+    /// actor's bodies against `obstacles` (any considerCollisions but None), the other actors
+    /// (Actors bit) and the statics (Static bit). A collision undoes that step and blocks the
+    /// joint; the last step ends exactly on the joint limit. When a run took more than two
+    /// rounds it is repeated from the reached pose (blocked joints may be free by then).
+    /// Returns one contact per (finger body, obstacle), measured with the blocked step undone:
+    /// closest points (global, and in the obstacle's frame), their small distance, and the
+    /// direction the finger point would move with one more step. Throws
+    /// VirtualRobotException for a step size that is not finite and > 0.
     std::vector<ContactInfo> closeActors(const SceneObjectSetPtr& obstacles = {},
                                          float stepSize = 0.02f);
     std::vector<ContactInfo> closeActors(const SceneObjectPtr& obstacle, float stepSize = 0.02f);
     std::vector<ContactInfo> closeActors(const std::vector<SceneObjectPtr>& obstacles,
                                          float stepSize = 0.02f);
+
+    /// The checker closeActors() uses; by default one built-in (`pqp`) checker per end effector,
+    /// created on first use, so repeated closing reuses its collision models.
+    void setCollisionChecker(CollisionCheckerPtr checker);
+    CollisionCheckerPtr getCollisionChecker();
 
     std::string toString() const;
     void print() const;
@@ -86,10 +97,14 @@ class SIMOX_CORE_EXPORT EndEffector
     void setSpec(simox::model::EndEffectorSpec spec);
     RobotNodePtr nodeAt(simox::model::NodeIndex index) const;
     EndEffectorPtr self() const;
+    void addContact(std::vector<ContactInfo>& contacts, const EndEffectorActorPtr& actor,
+                    const RobotNodePtr& joint, float before, float after, const RobotNodePtr& body,
+                    const SceneObjectPtr& obstacle);
 
     Robot* robot_;
     simox::model::EndEffectorSpec spec_;
     std::vector<std::unique_ptr<EndEffectorActor>> actors_;
+    CollisionCheckerPtr checker_;
 };
 
 } // namespace VirtualRobot

@@ -30,6 +30,9 @@ struct Contact
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     /// Unit normal pointing from object A towards object B.
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    /// How far the objects overlap at this contact along `normal` (mm, >= 0): the distance to
+    /// push them apart locally. Mesh backends estimate it from the touching faces; with a
+    /// security margin it is the margin minus the distance.
     double penetrationDepth = 0.0;
 };
 

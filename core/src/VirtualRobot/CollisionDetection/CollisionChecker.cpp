@@ -1,5 +1,6 @@
 #include <VirtualRobot/CollisionDetection/CollisionChecker.h>
 #include <VirtualRobot/CollisionDetection/CollisionModel.h>
+#include <VirtualRobot/CollisionDetection/SelfCollisionFilter.h>
 #include <VirtualRobot/Nodes/RobotNode.h>
 #include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/SceneObject.h>
@@ -121,6 +122,12 @@ std::shared_ptr<const simox::collision::CollisionModel>
 CollisionChecker::backendModel(const std::shared_ptr<const simox::geometry::TriMesh>& mesh)
 {
     std::lock_guard<std::mutex> lock(cacheMutex_);
+    return cachedModel(mesh);
+}
+
+const std::shared_ptr<const simox::collision::CollisionModel>&
+CollisionChecker::cachedModel(const std::shared_ptr<const simox::geometry::TriMesh>& mesh)
+{
     auto found = cache_.find(mesh.get());
     if (found != cache_.end() && !found->second.mesh.expired())
         return found->second.model;
@@ -132,8 +139,9 @@ CollisionChecker::backendModel(const std::shared_ptr<const simox::geometry::TriM
     }
     // Built under the lock: a model is built once per checker, and builds are rare.
     std::shared_ptr<const simox::collision::CollisionModel> model = backend_->createModel(*mesh);
-    cache_[mesh.get()] = CachedModel{mesh, model};
-    return model;
+    CachedModel& entry = cache_[mesh.get()];
+    entry = CachedModel{mesh, std::move(model)};
+    return entry.model;
 }
 
 std::shared_ptr<const simox::collision::CollisionModel>
@@ -144,11 +152,23 @@ CollisionChecker::getBackendModel(const CollisionModelPtr& model)
     return backendModel(model->getTriMeshModel());
 }
 
+std::pair<const simox::collision::CollisionModel*, const simox::collision::CollisionModel*>
+CollisionChecker::backendModels(const CollisionModelPtr& model1, const CollisionModelPtr& model2)
+{
+    if (!model1 || !model2)
+        throw VirtualRobotException("CollisionChecker: expected two collision models, got null");
+    // Plain pointers, one lock: a cache entry lives while its mesh does, and the callers'
+    // models hold their meshes for the whole query.
+    std::lock_guard<std::mutex> lock(cacheMutex_);
+    const simox::collision::CollisionModel* a = cachedModel(model1->getTriMeshModel()).get();
+    const simox::collision::CollisionModel* b = cachedModel(model2->getTriMeshModel()).get();
+    return {a, b};
+}
+
 bool CollisionChecker::checkCollision(const CollisionModelPtr& model1,
                                       const CollisionModelPtr& model2)
 {
-    const auto a = getBackendModel(model1);
-    const auto b = getBackendModel(model2);
+    const auto [a, b] = backendModels(model1, model2);
     simox::collision::CollisionRequest request;
     request.securityMargin = securityMargin_;
     return backend_
@@ -172,7 +192,8 @@ bool CollisionChecker::checkCollision(const std::vector<CollisionModelPtr>& mode
 {
     for (const CollisionModelPtr& a : models1)
         for (const CollisionModelPtr& b : models2)
-            if (a && b && a != b && checkCollision(a, b))
+            if (a && b && a != b && !isIgnoredCollisionPair(a->getOwner(), b->getOwner()) &&
+                checkCollision(a, b))
                 return true;
     return false;
 }
@@ -207,8 +228,7 @@ float CollisionChecker::calculateDistance(const CollisionModelPtr& model1,
                                           const CollisionModelPtr& model2, Eigen::Vector3f& p1,
                                           Eigen::Vector3f& p2)
 {
-    const auto a = getBackendModel(model1);
-    const auto b = getBackendModel(model2);
+    const auto [a, b] = backendModels(model1, model2);
     const simox::collision::DistanceResult result = backend_->distance(
         *a, toIsometry(model1->getGlobalPose()), *b, toIsometry(model2->getGlobalPose()), {});
     p1 = result.pointOnA.cast<float>();
@@ -246,7 +266,7 @@ float CollisionChecker::calculateDistance(const std::vector<CollisionModelPtr>& 
     for (const CollisionModelPtr& a : models1)
         for (const CollisionModelPtr& b : models2)
         {
-            if (!a || !b || a == b)
+            if (!a || !b || a == b || isIgnoredCollisionPair(a->getOwner(), b->getOwner()))
                 continue;
             const float d = calculateDistance(a, b, q1, q2);
             if (d < best)

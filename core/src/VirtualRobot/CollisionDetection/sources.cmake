@@ -2,4 +2,5 @@
 # core/src/VirtualRobot/sources.cmake).
 target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/CollisionChecker.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/CDManager.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/CDManager.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/SelfCollisionFilter.cpp)

@@ -1,9 +1,15 @@
+#include <VirtualRobot/CollisionDetection/CollisionChecker.h>
+#include <VirtualRobot/CollisionDetection/CollisionModel.h>
+#include <VirtualRobot/CollisionDetection/SelfCollisionFilter.h>
 #include <VirtualRobot/EndEffector/EndEffector.h>
 #include <VirtualRobot/EndEffector/EndEffectorActor.h>
 #include <VirtualRobot/Nodes/RobotNode.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotConfig.h>
+#include <VirtualRobot/SceneObjectSet.h>
 #include <VirtualRobot/VirtualRobotException.h>
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -171,28 +177,234 @@ void EndEffector::openActors()
 
 namespace
 {
-[[noreturn]] void closeActorsUnavailable()
+
+/// One joint of an actor while closing.
+struct ClosingJoint
 {
-    throw VirtualRobotException("closeActors needs a collision checker: not available yet");
-}
+    RobotNodePtr node;
+    float direction = 1.0f;
+    bool moving = false;
+    float travelled = 0.0f; ///< for limitless joints, which never reach a limit
+};
+
+/// One node with collision geometry of an actor, with the collisions that stop it.
+struct ClosingBody
+{
+    RobotNodePtr node;
+    std::uint8_t mode = simox::model::ConsiderAll;
+};
+
+struct ClosingActor
+{
+    EndEffectorActorPtr actor;
+    std::vector<ClosingJoint> joints;
+    std::vector<ClosingBody> bodies;
+};
+
+constexpr float kFullTurn = 6.2831853f;
+
 } // namespace
 
-std::vector<EndEffector::ContactInfo>
-EndEffector::closeActors(const SceneObjectSetPtr& /*obstacles*/, float /*stepSize*/)
+std::vector<EndEffector::ContactInfo> EndEffector::closeActors(const SceneObjectSetPtr& obstacles,
+                                                               float stepSize)
 {
-    closeActorsUnavailable();
+    return closeActors(obstacles ? obstacles->getSceneObjects() : std::vector<SceneObjectPtr>{},
+                       stepSize);
 }
 
-std::vector<EndEffector::ContactInfo> EndEffector::closeActors(const SceneObjectPtr& /*obstacle*/,
-                                                               float /*stepSize*/)
+std::vector<EndEffector::ContactInfo> EndEffector::closeActors(const SceneObjectPtr& obstacle,
+                                                               float stepSize)
 {
-    closeActorsUnavailable();
+    return closeActors(
+        obstacle ? std::vector<SceneObjectPtr>{obstacle} : std::vector<SceneObjectPtr>{}, stepSize);
+}
+
+void EndEffector::setCollisionChecker(CollisionCheckerPtr checker)
+{
+    checker_ = std::move(checker);
+}
+
+CollisionCheckerPtr EndEffector::getCollisionChecker()
+{
+    if (!checker_)
+        checker_ = std::make_shared<CollisionChecker>();
+    return checker_;
 }
 
 std::vector<EndEffector::ContactInfo>
-EndEffector::closeActors(const std::vector<SceneObjectPtr>& /*obstacles*/, float /*stepSize*/)
+EndEffector::closeActors(const std::vector<SceneObjectPtr>& obstacles, float stepSize)
 {
-    closeActorsUnavailable();
+    if (!(stepSize > 0.0f) || !std::isfinite(stepSize))
+        throw VirtualRobotException("closeActors of end effector '" + spec_.name +
+                                    "': expected a finite step size > 0, got " +
+                                    std::to_string(stepSize));
+    const CollisionCheckerPtr checker = getCollisionChecker();
+
+    std::vector<SceneObjectPtr> targets;
+    for (const SceneObjectPtr& o : obstacles)
+        if (o && o->getCollisionModel())
+            targets.push_back(o);
+    std::vector<RobotNodePtr> statics;
+    for (const RobotNodePtr& n : getStatics())
+        if (n && n->getCollisionModel())
+            statics.push_back(n);
+    std::vector<ClosingActor> closing;
+    for (const EndEffectorActorPtr& actor : getActors())
+    {
+        ClosingActor c;
+        c.actor = actor;
+        for (const EndEffectorActor::ActorDefinition& d : actor->getDefinition())
+        {
+            if (d.robotNode->isJoint())
+                c.joints.push_back({d.robotNode, d.directionAndSpeed, false, 0.0f});
+            if (d.robotNode->getCollisionModel())
+                c.bodies.push_back({d.robotNode, static_cast<std::uint8_t>(d.colMode)});
+        }
+        closing.push_back(std::move(c));
+    }
+
+    auto collide = [&](const SceneObjectPtr& x, const SceneObjectPtr& y)
+    { return checker->checkCollision(x->getCollisionModel(), y->getCollisionModel()); };
+    // The collisions of actor `index` at the current joint values; the obstacle hits are
+    // collected in `hits` (body, obstacle).
+    auto actorCollides =
+        [&](std::size_t index, std::vector<std::pair<RobotNodePtr, SceneObjectPtr>>& hits)
+    {
+        hits.clear();
+        bool collision = false;
+        for (const ClosingBody& body : closing[index].bodies)
+        {
+            if (body.mode == simox::model::ConsiderNone)
+                continue;
+            for (const SceneObjectPtr& o : targets)
+                if (collide(body.node, o))
+                {
+                    hits.emplace_back(body.node, o);
+                    collision = true;
+                }
+        }
+        if (collision)
+            return true;
+        for (const ClosingBody& body : closing[index].bodies)
+        {
+            if ((body.mode & simox::model::ConsiderActors) != 0)
+                for (std::size_t other = 0; other < closing.size(); ++other)
+                {
+                    if (other == index)
+                        continue;
+                    for (const ClosingBody& otherBody : closing[other].bodies)
+                        if (!isIgnoredCollisionPair(body.node.get(), otherBody.node.get()) &&
+                            collide(body.node, otherBody.node))
+                            return true;
+                }
+            if ((body.mode & simox::model::ConsiderStatic) != 0)
+                for (const RobotNodePtr& s : statics)
+                    if (s != body.node && !isIgnoredCollisionPair(body.node.get(), s.get()) &&
+                        collide(body.node, s))
+                        return true;
+        }
+        return false;
+    };
+
+    std::vector<ContactInfo> contacts;
+    std::vector<std::pair<RobotNodePtr, SceneObjectPtr>> hits;
+    // Each run that moved a joint brings it at least one step closer to its limit, so the
+    // runs end; the cap only guards against a joint that a propagation keeps moving back.
+    const int maxRuns = 2 + static_cast<int>(kFullTurn / stepSize);
+    for (int run = 0; run < maxRuns; ++run)
+    {
+        contacts.clear();
+        for (ClosingActor& actor : closing)
+            for (ClosingJoint& joint : actor.joints)
+            {
+                joint.moving = true;
+                joint.travelled = 0.0f;
+            }
+        int rounds = 0;
+        for (bool anyMoving = true; anyMoving;)
+        {
+            anyMoving = false;
+            ++rounds;
+            for (std::size_t index = 0; index < closing.size(); ++index)
+                for (ClosingJoint& joint : closing[index].joints)
+                {
+                    if (!joint.moving)
+                        continue;
+                    const float before = joint.node->getJointValue();
+                    float after = before + stepSize * joint.direction;
+                    bool lastStep = false;
+                    if (joint.node->isLimitless())
+                    {
+                        joint.travelled += std::abs(after - before);
+                        lastStep = joint.travelled >= kFullTurn;
+                    }
+                    else
+                    {
+                        // The last step ends on the limit, so that a free hand closes fully.
+                        const float lo = joint.node->getJointLimitLo();
+                        const float hi = joint.node->getJointLimitHi();
+                        if ((joint.direction > 0.0f && before >= hi) ||
+                            (joint.direction < 0.0f && before <= lo) || joint.direction == 0.0f)
+                        {
+                            joint.moving = false;
+                            continue;
+                        }
+                        lastStep = after >= hi || after <= lo;
+                        after = std::clamp(after, lo, hi);
+                    }
+                    joint.node->setJointValue(after);
+                    if (actorCollides(index, hits))
+                    {
+                        joint.node->setJointValue(before);
+                        joint.moving = false;
+                        for (const auto& [body, obstacle] : hits)
+                            addContact(contacts, closing[index].actor, joint.node, before, after,
+                                       body, obstacle);
+                        continue;
+                    }
+                    if (lastStep)
+                        joint.moving = false;
+                    anyMoving = anyMoving || joint.moving;
+                }
+        }
+        if (rounds <= 2)
+            break;
+    }
+    return contacts;
+}
+
+void EndEffector::addContact(std::vector<ContactInfo>& contacts, const EndEffectorActorPtr& actor,
+                             const RobotNodePtr& joint, float before, float after,
+                             const RobotNodePtr& body, const SceneObjectPtr& obstacle)
+{
+    for (const ContactInfo& c : contacts)
+        if (c.robotNode == body && c.obstacle == obstacle)
+            return; // one contact per (finger part, obstacle)
+    ContactInfo contact;
+    contact.eef = self();
+    contact.actor = actor;
+    contact.robotNode = body;
+    contact.obstacle = obstacle;
+    // Measured with the blocked step undone: a small positive distance.
+    contact.distance = getCollisionChecker()->calculateDistance(
+        body->getCollisionModel(), obstacle->getCollisionModel(), contact.contactPointFingerGlobal,
+        contact.contactPointObstacleGlobal);
+    const Eigen::Matrix4f toObject = obstacle->getGlobalPose().inverse();
+    contact.contactPointFingerLocal =
+        (toObject * contact.contactPointFingerGlobal.homogeneous()).head<3>();
+    contact.contactPointObstacleLocal =
+        (toObject * contact.contactPointObstacleGlobal.homogeneous()).head<3>();
+    // Where the finger point goes with one more step of the blocked joint.
+    const Eigen::Matrix4f bodyPose = body->getGlobalPose();
+    const Eigen::Vector3f onBody =
+        (bodyPose.inverse() * contact.contactPointFingerGlobal.homogeneous()).head<3>();
+    joint->setJointValue(after);
+    const Eigen::Vector3f moved = (body->getGlobalPose() * onBody.homogeneous()).head<3>();
+    joint->setJointValue(before);
+    const Eigen::Vector3f direction = moved - contact.contactPointFingerGlobal;
+    if (direction.norm() > 0.0f)
+        contact.approachDirectionGlobal = direction.normalized();
+    contacts.push_back(std::move(contact));
 }
 
 std::string EndEffector::toString() const
