@@ -15,3 +15,7 @@ echo "== the demo scene =="
 echo
 echo "== plugins =="
 "$simox" plugins
+echo
+echo "== the demo scene, rendered offscreen (osg; no X server needed) =="
+mkdir -p "$root/out"
+"$simox" render "$root/data/scenes/demo_scene.xml" --width 800 --height 600 -o "$root/out/demo.png"

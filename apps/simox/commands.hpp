@@ -21,5 +21,6 @@ int runInfo(int argc, char** argv);
 int runDemo(int argc, char** argv);
 int runMesh(int argc, char** argv);
 int runIk(int argc, char** argv);
+int runRender(int argc, char** argv);
 
 } // namespace simox::tool

@@ -22,6 +22,8 @@ const Command kCommands[] = {
     {"info", "summary of a robot, object, obstacle or scene file", simox::tool::runInfo},
     {"fk", "global pose of every node of a robot after setting joint values", simox::tool::runFk},
     {"ik", "inverse kinematics of a node set for a TCP pose (ik-solver plugins)", simox::tool::runIk},
+    {"render", "PNG picture of a robot, object or scene, offscreen (visualization plugins)",
+     simox::tool::runRender},
 };
 
 void printHelp(std::ostream& out)

@@ -1,0 +1,230 @@
+// simox render FILE [--set NODE=VALUE ...] [--mode ...] [--backend ...] [--camera ...] -o out.png:
+// a picture of a robot, object or scene without a window (visualization plugins).
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "model_files.hpp"
+
+#include <VirtualRobot/ManipulationObject.h>
+#include <VirtualRobot/Obstacle.h>
+#include <VirtualRobot/Robot.h>
+#include <VirtualRobot/Nodes/RobotNode.h>
+#include <VirtualRobot/Scene.h>
+#include <VirtualRobot/XML/ObjectIO.h>
+#include <VirtualRobot/XML/RobotIO.h>
+#include <VirtualRobot/XML/SceneIO.h>
+
+#include <simox/plugin/plugin_discovery.hpp>
+#include <simox/visualization/camera.hpp>
+#include <simox/visualization/image.hpp>
+#include <simox/visualization/scene_drawing.hpp>
+#include <simox/visualization/visualization_backend.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+namespace simox::tool
+{
+namespace
+{
+
+constexpr const char* kHelp = R"(usage: simox render FILE -o OUT.png [--set NODE=VALUE ...] [--mode full|collision|colldata]
+                    [--backend osg|coin] [--camera EX EY EZ CX CY CZ] [--width W] [--height H]
+                    [--frames] [--data-path DIR] [--config FILE]
+
+Draws a robot, object, obstacle or scene file offscreen (no window, no X server needed with the
+osg backend) and writes a PNG (atomically). --set gives joint values (radians or mm; for a scene,
+of the first robot that has the node). --mode: full (visual meshes, default), collision
+(collision meshes), colldata (collision meshes as wireframe). --camera: eye and centre in world
+mm, z up; default: the camera that frames everything from the front right. --width/--height:
+pixels (default 800 x 600). --frames: a frame at every robot node. --backend: a visualization
+plugin (default: the config's [visualization] backend, else osg).
+)";
+
+std::pair<std::string, double> parseAssignment(const std::string& text)
+{
+    const std::size_t eq = text.rfind('=');
+    if (eq == std::string::npos || eq == 0)
+        throw UsageError("render: --set expects NODE=VALUE, got '" + text + "'");
+    const std::string number = text.substr(eq + 1);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
+    if (ec != std::errc() || end != number.data() + number.size() || !std::isfinite(value))
+        throw UsageError("render: --set " + text + ": '" + number + "' is not a finite number");
+    return {text.substr(0, eq), value};
+}
+
+double parseNumber(const std::string& option, const std::string& text)
+{
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+        throw UsageError("render: " + option + ": '" + text + "' is not a finite number");
+    return value;
+}
+
+int parseSize(const std::string& option, const std::string& text)
+{
+    int value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || value < 1 || value > 16384)
+        throw UsageError("render: " + option + ": '" + text + "' is not a size in pixels (1..16384)");
+    return value;
+}
+
+VirtualRobot::SceneObject::VisualizationType parseMode(const std::string& text)
+{
+    if (text == "full")
+        return VirtualRobot::SceneObject::Full;
+    if (text == "collision")
+        return VirtualRobot::SceneObject::Collision;
+    if (text == "colldata")
+        return VirtualRobot::SceneObject::CollisionData;
+    throw UsageError("render: --mode must be full, collision or colldata, not '" + text + "'");
+}
+
+/// Sets `node` = `value` on the first of `robots` that has a joint of that name.
+void applyAssignment(const std::vector<VirtualRobot::RobotPtr>& robots, const std::string& node, double value)
+{
+    for (const VirtualRobot::RobotPtr& robot : robots)
+    {
+        const VirtualRobot::RobotNodePtr robotNode = robot->getRobotNode(node);
+        if (!robotNode)
+            continue;
+        if (!robotNode->isJoint())
+            throw UsageError("render: node '" + node + "' of " + robot->getName() + " is fixed; it has no joint value");
+        robot->setJointValue(robotNode, static_cast<float>(value));
+        return;
+    }
+    if (robots.empty())
+        throw UsageError("render: --set " + node + ": the file has no robot");
+    throw UsageError("render: no robot of the file has a node '" + node + "'");
+}
+
+} // namespace
+
+int runRender(int argc, char** argv)
+{
+    CommonOptions options = parseCommonOptions(argc, argv);
+    if (options.help)
+    {
+        std::cout << kHelp;
+        return 0;
+    }
+    takeDataPaths(options.rest);
+    std::string file;
+    std::string output;
+    std::string backendName;
+    std::vector<std::pair<std::string, double>> assignments;
+    visualization::DrawOptions drawOptions;
+    visualization::RenderOptions renderOptions;
+    std::vector<double> camera;
+    const std::vector<std::string>& rest = options.rest;
+    for (std::size_t i = 0; i < rest.size(); ++i)
+    {
+        const std::string& a = rest[i];
+        auto value = [&](const char* what) -> const std::string& {
+            if (i + 1 >= rest.size())
+                throw UsageError("render: " + a + " needs " + what);
+            return rest[++i];
+        };
+        if (a == "--set")
+            assignments.push_back(parseAssignment(value("NODE=VALUE")));
+        else if (a.rfind("--set=", 0) == 0)
+            assignments.push_back(parseAssignment(a.substr(6)));
+        else if (a == "--mode")
+            drawOptions.mode = parseMode(value("full, collision or colldata"));
+        else if (a == "--backend")
+            backendName = value("a plugin name");
+        else if (a == "--width")
+            renderOptions.width = parseSize(a, value("a number of pixels"));
+        else if (a == "--height")
+            renderOptions.height = parseSize(a, value("a number of pixels"));
+        else if (a == "--frames")
+            drawOptions.allFrames = true;
+        else if (a == "-o" || a == "--output")
+            output = value("a file name");
+        else if (a == "--camera")
+        {
+            for (int k = 0; k < 6; ++k)
+            {
+                if (i + 1 >= rest.size())
+                    throw UsageError("render: --camera needs 6 numbers (EX EY EZ CX CY CZ)");
+                camera.push_back(parseNumber(a, rest[++i]));
+            }
+        }
+        else if (a.rfind("-", 0) == 0)
+            throw UsageError("render: unknown option '" + a + "'");
+        else if (file.empty())
+            file = a;
+        else
+            throw UsageError("render: unexpected argument '" + a + "'");
+    }
+    if (file.empty())
+        throw UsageError("render: which file? (simox render FILE -o OUT.png)");
+    if (output.empty())
+        throw UsageError("render: where to? (-o OUT.png)");
+
+    // Load and pose the content before any GL work, so file and --set mistakes come first.
+    visualization::DrawList content;
+    std::vector<VirtualRobot::RobotPtr> robots;
+    VirtualRobot::ScenePtr scene;
+    switch (detectModelFileKind(file))
+    {
+    case ModelFileKind::Robot:
+        robots.push_back(VirtualRobot::RobotIO::loadRobot(file));
+        break;
+    case ModelFileKind::ManipulationObject:
+        visualization::addSceneObject(content, *VirtualRobot::ObjectIO::loadManipulationObject(file), drawOptions);
+        break;
+    case ModelFileKind::Obstacle:
+        visualization::addSceneObject(content, *VirtualRobot::ObjectIO::loadObstacle(file), drawOptions);
+        break;
+    case ModelFileKind::Scene:
+        scene = VirtualRobot::SceneIO::loadScene(file);
+        robots = scene->getRobots();
+        break;
+    }
+    for (const auto& [node, jointValue] : assignments)
+        applyAssignment(robots, node, jointValue);
+    if (scene)
+        visualization::addScene(content, *scene, drawOptions);
+    else
+        for (const VirtualRobot::RobotPtr& robot : robots)
+            visualization::addRobot(content, *robot, drawOptions);
+    if (content.empty())
+        throw UsageError("render: " + file + " has nothing to draw in this mode");
+
+    const double aspect = static_cast<double>(renderOptions.width) / renderOptions.height;
+    visualization::Camera view;
+    if (camera.empty())
+        view = visualization::frameBox(visualization::bounds(content), aspect);
+    else
+    {
+        view = visualization::lookAt({camera[0], camera[1], camera[2]}, {camera[3], camera[4], camera[5]});
+        // The scene's extent sets the far plane, so distant cameras still see it.
+        const Eigen::AlignedBox3d box = visualization::bounds(content);
+        const double reach = (view.eye() - box.center()).norm() + box.diagonal().norm();
+        view.farPlane = std::max(view.farPlane, 2.0 * reach);
+    }
+
+    const plugin::Config config = loadToolConfig(options);
+    if (backendName.empty())
+        backendName = config.backend(visualization::VisualizationBackend::kPluginKind);
+    // The built-in config names no visualization backend (nothing is built in); render's
+    // default is osg, the backend that needs no X server.
+    if (backendName.empty())
+        backendName = "osg";
+    plugin::PluginRegistry registry = plugin::discoverPlugins(config);
+    std::shared_ptr<visualization::VisualizationBackend> backend =
+        registry.create<visualization::VisualizationBackend>(backendName);
+
+    const visualization::Image image = backend->render(content, view, renderOptions);
+    visualization::writePng(output, image);
+    std::cout << "wrote " << std::filesystem::absolute(output).string() << " (" << image.width << "x" << image.height
+              << ", " << backendName << ")\n";
+    return 0;
+}
+
+} // namespace simox::tool
