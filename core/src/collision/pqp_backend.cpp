@@ -40,6 +40,15 @@ struct Relative
     {
     }
 
+    /// Pose of model A's frame in model B's frame.
+    Relative inverse() const
+    {
+        Relative inv = *this;
+        inv.rotation = rotation.transpose();
+        inv.translation = -(inv.rotation * translation);
+        return inv;
+    }
+
     ObbTree::Triangle apply(const ObbTree::Triangle& t) const
     {
         return {rotation * t[0] + translation, rotation * t[1] + translation,
@@ -47,13 +56,32 @@ struct Relative
     }
 };
 
-/// Separating axis test of Gottschalk et al.: the 3 + 3 face axes and the 9 edge-edge axes.
-/// B's rotation in A's box frame is built row by row while A's face axes are tested, so a pair
-/// separated along one of A's axes (the usual case deep in a traversal) skips most of it.
-bool boxesOverlap(const ObbNode& a, const ObbNode& b, const Relative& rel)
+/// A node of one tree with its box axes and centres expressed in the other tree's model frame.
+/// A traversal that splits one node keeps the other fixed, so the fixed node is transformed
+/// once for both children's bounds.
+struct MovedNode
 {
-    const Eigen::Matrix3d axesB = rel.rotation * b.axes; // B's axes in A's model frame
-    const Eigen::Vector3d offset = rel.rotation * b.center + rel.translation - a.center;
+    const ObbNode* node;
+    Eigen::Matrix3d axes;
+    Eigen::Vector3d center;
+    Eigen::Vector3d rssCenter;
+
+    MovedNode(const ObbNode& n, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation)
+        : node(&n), axes(rotation * n.axes), center(rotation * n.center + translation),
+          rssCenter(rotation * n.rssCenter + translation)
+    {
+    }
+};
+
+/// Separating axis test of Gottschalk et al. between box `a` and the moved box `y` (in a's
+/// model frame; the test is symmetric): the 3 + 3 face axes and the 9 edge-edge axes. y's
+/// rotation in a's box frame is built row by row while a's face axes are tested, so a pair
+/// separated along one of a's axes (the usual case deep in a traversal) skips most of it.
+bool boxesOverlap(const ObbNode& a, const MovedNode& y)
+{
+    const ObbNode& b = *y.node;
+    const Eigen::Matrix3d& axesB = y.axes;
+    const Eigen::Vector3d offset = y.center - a.center;
     const Eigen::Vector3d& ea = a.halfExtents;
     const Eigen::Vector3d& eb = b.halfExtents;
     Eigen::Matrix3d r, absR;
@@ -85,40 +113,47 @@ bool boxesOverlap(const ObbNode& a, const ObbNode& b, const Relative& rel)
     return true;
 }
 
-/// A lower bound of the distance between two nodes' contents. Cheap parts first: the gaps
-/// along the boxes' six face axes and the projection gaps of the two RSS rectangles (same
-/// rotation, minus both radii). When those do not reach `enough` (the pair would be explored),
-/// alternating closest-point projection between the boxes approximates their closest pair, and
-/// the gap along the direction between the two points is a further bound, close to exact.
-double nodeDistanceLowerBound(const ObbNode& a, const ObbNode& b, const Relative& rel,
-                              double enough = std::numeric_limits<double>::infinity())
+/// A lower bound of the distance between the contents of node `x` and the moved node `y` (both
+/// in x's model frame; the bound is symmetric). Cheap parts first, each able to stop early:
+/// the gaps along x's face axes (y's rotation in x's box frame built row by row), along y's
+/// face axes, and the projection gaps of the two RSS rectangles (same rotation, minus both
+/// radii). When none reaches `enough` (the pair would be explored), alternating closest-point
+/// projection between the boxes approximates their closest pair, and the gap along the
+/// direction between the two points is a further bound, close to exact.
+double nodeDistanceLowerBound(const ObbNode& x, const MovedNode& y, double enough)
 {
-    pqp::RectanglePair rss;
-    rss.r.noalias() = a.axes.transpose() * (rel.rotation * b.axes);
-    const Eigen::Matrix3d& r = rss.r;
-    const Eigen::Vector3d t =
-        a.axes.transpose() * (rel.rotation * b.center + rel.translation - a.center);
-    const Eigen::Matrix3d absR = r.cwiseAbs().array() + 1e-12;
-    const Eigen::Vector3d& ea = a.halfExtents;
+    const ObbNode& b = *y.node;
+    const Eigen::Vector3d& ea = x.halfExtents;
     const Eigen::Vector3d& eb = b.halfExtents;
+    const Eigen::Vector3d offset = y.center - x.center;
+    pqp::RectanglePair rss;
+    Eigen::Matrix3d& r = rss.r;
+    Eigen::Matrix3d absR;
+    Eigen::Vector3d t;
     double gap = 0.0;
     for (int i = 0; i < 3; ++i)
+    {
+        t[i] = x.axes.col(i).dot(offset);
+        r.row(i).noalias() = x.axes.col(i).transpose() * y.axes;
+        absR.row(i) = r.row(i).cwiseAbs().array() + 1e-12;
         gap = std::max(gap, std::abs(t[i]) - ea[i] - eb.dot(absR.row(i)));
+        if (gap >= enough)
+            return gap;
+    }
     for (int j = 0; j < 3; ++j)
         gap = std::max(gap, std::abs(t.dot(r.col(j))) - ea.dot(absR.col(j)) - eb[j]);
     if (gap >= enough)
         return gap;
-    rss.t.noalias() =
-        a.axes.transpose() * (rel.rotation * b.rssCenter + rel.translation - a.rssCenter);
-    rss.halfA = a.rssHalf;
+    rss.t.noalias() = x.axes.transpose() * (y.rssCenter - x.rssCenter);
+    rss.halfA = x.rssHalf;
     rss.halfB = b.rssHalf;
-    gap = std::max(gap, pqp::rectangleDistanceLowerBound(rss) - a.rssRadius - b.rssRadius);
+    gap = std::max(gap, pqp::rectangleDistanceLowerBound(rss) - x.rssRadius - b.rssRadius);
     if (gap >= enough)
         return gap;
-    auto clampToA = [&](const Eigen::Vector3d& x) { return x.cwiseMax(-ea).cwiseMin(ea); };
-    auto closestOnB = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d
+    auto clampToA = [&](const Eigen::Vector3d& p) { return p.cwiseMax(-ea).cwiseMin(ea); };
+    auto closestOnB = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d
     {
-        const Eigen::Vector3d local = (r.transpose() * (x - t)).cwiseMax(-eb).cwiseMin(eb);
+        const Eigen::Vector3d local = (r.transpose() * (p - t)).cwiseMax(-eb).cwiseMin(eb);
         return t + r * local;
     };
     Eigen::Vector3d onA = clampToA(t);
@@ -241,7 +276,11 @@ DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relati
     DistanceSearch search;
     search.best = cutoff;
     PairStack stack;
-    stack.push({0, 0, nodeDistanceLowerBound(ta.nodes[0], tb.nodes[0], rel)});
+    const Relative inverse = rel.inverse();
+    stack.push(
+        {0, 0,
+         nodeDistanceLowerBound(ta.nodes[0], MovedNode(tb.nodes[0], rel.rotation, rel.translation),
+                                std::numeric_limits<double>::infinity())});
     bool found = false;
     while (!stack.empty())
     {
@@ -270,18 +309,20 @@ DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relati
         NodePair first, second;
         if (descendA(a, b))
         {
-            first = {a.firstChild, pair.b, 0.0};
-            second = {a.firstChild + 1, pair.b, 0.0};
+            const MovedNode fixed(b, rel.rotation, rel.translation);
+            first = {a.firstChild, pair.b,
+                     nodeDistanceLowerBound(ta.nodes[a.firstChild], fixed, search.best)};
+            second = {a.firstChild + 1, pair.b,
+                      nodeDistanceLowerBound(ta.nodes[a.firstChild + 1], fixed, search.best)};
         }
         else
         {
-            first = {pair.a, b.firstChild, 0.0};
-            second = {pair.a, b.firstChild + 1, 0.0};
+            const MovedNode fixed(a, inverse.rotation, inverse.translation);
+            first = {pair.a, b.firstChild,
+                     nodeDistanceLowerBound(tb.nodes[b.firstChild], fixed, search.best)};
+            second = {pair.a, b.firstChild + 1,
+                      nodeDistanceLowerBound(tb.nodes[b.firstChild + 1], fixed, search.best)};
         }
-        first.lowerBound =
-            nodeDistanceLowerBound(ta.nodes[first.a], tb.nodes[first.b], rel, search.best);
-        second.lowerBound =
-            nodeDistanceLowerBound(ta.nodes[second.a], tb.nodes[second.b], rel, search.best);
         if (first.lowerBound > second.lowerBound)
             std::swap(first, second);
         // The nearer pair goes on top so that it is explored first and tightens the bound.
@@ -333,15 +374,17 @@ CollisionResult PqpBackend::doCollide(const CollisionModel& a, const Eigen::Isom
 
     const std::size_t wanted = std::max<std::size_t>(request.maxContacts, 1);
     std::size_t found = 0;
+    // Pairs are tested before they are pushed: the node that stays fixed while the other is
+    // split is moved into the other tree's frame once for both children.
+    const Relative inverse = rel.inverse();
     PairStack stack;
-    stack.push({0, 0, 0.0});
+    if (boxesOverlap(ta.nodes[0], MovedNode(tb.nodes[0], rel.rotation, rel.translation)))
+        stack.push({0, 0, 0.0});
     while (!stack.empty())
     {
         const NodePair pair = stack.pop();
         const ObbNode& na = ta.nodes[pair.a];
         const ObbNode& nb = tb.nodes[pair.b];
-        if (!boxesOverlap(na, nb, rel))
-            continue;
         if (na.isLeaf() && nb.isLeaf())
         {
             const ObbTree::Triangle bInA = rel.apply(tb.triangles[nb.triangle]);
@@ -356,13 +399,17 @@ CollisionResult PqpBackend::doCollide(const CollisionModel& a, const Eigen::Isom
         }
         if (descendA(na, nb))
         {
-            stack.push({na.firstChild + 1, pair.b, 0.0});
-            stack.push({na.firstChild, pair.b, 0.0});
+            const MovedNode fixed(nb, rel.rotation, rel.translation);
+            for (std::int32_t child : {na.firstChild + 1, na.firstChild})
+                if (boxesOverlap(ta.nodes[child], fixed))
+                    stack.push({child, pair.b, 0.0});
         }
         else
         {
-            stack.push({pair.a, nb.firstChild + 1, 0.0});
-            stack.push({pair.a, nb.firstChild, 0.0});
+            const MovedNode fixed(na, inverse.rotation, inverse.translation);
+            for (std::int32_t child : {nb.firstChild + 1, nb.firstChild})
+                if (boxesOverlap(tb.nodes[child], fixed))
+                    stack.push({pair.a, child, 0.0});
         }
     }
     return result;
