@@ -160,7 +160,7 @@ TEST(OsgRobots, DemoArmEveryModeDraws)
     EXPECT_GT(simox::test::count(simox::test::changedPixels(shaded, wire)), 500u);
 }
 
-TEST(OsgRobots, ArmarIIIFullAndCollisionRenderAndTheLeftElbowMovesTheLeftArm)
+TEST(OsgRobots, ArmarIIIFullAndCollisionRenderAndTheLeftShoulderMovesTheLeftArm)
 {
     SIMOX_REQUIRE_SHARED("data/simox/robots/ArmarIII/ArmarIII.xml");
     const VirtualRobot::RobotPtr robot =
@@ -179,7 +179,7 @@ TEST(OsgRobots, ArmarIIIFullAndCollisionRenderAndTheLeftElbowMovesTheLeftArm)
     EXPECT_GT(collisionShare, 0.05);
     EXPECT_LT(collisionShare, 0.60);
     // Renders the full model at the start pose (the same camera: frameBox of the same bounds).
-    const Image fullPicture = expectChangeAroundLimb(*robot, "Elbow L", 0.8f, 30, 0.2 * kHeight);
+    const Image fullPicture = expectChangeAroundLimb(*robot, "Shoulder 1 L", 0.8f, 100, 0.2 * kHeight);
     const double share = coverage(fullPicture, kWhite);
     EXPECT_GT(share, 0.05);
     EXPECT_LT(share, 0.60);

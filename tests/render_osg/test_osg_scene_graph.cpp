@@ -4,6 +4,10 @@
 #include <simox/plugins/osg/osg_scene_graph.hpp>
 #include <VirtualRobot/Visualization/OSGVisualization/OSGVisualization.h>
 #include <VirtualRobot/Visualization/VisualizationNode.h>
+#include <VirtualRobot/Nodes/RobotNode.h>
+#include <VirtualRobot/Robot.h>
+#include <VirtualRobot/XML/RobotIO.h>
+#include "shared_data.hpp"
 
 #include <osg/Geode>
 #include <osg/Geometry>
@@ -140,4 +144,28 @@ TEST(OsgVisualization, FollowsTheNodesPoses)
     node->showCoordinateSystem(true, 2.0f, "box");
     visualization->update();
     EXPECT_EQ(graph->asGroup()->getNumChildren(), 2u);
+}
+
+TEST(OsgVisualization, TheManualsRobotViewerOsgSnippet)
+{
+    // Manual 3.2.4.2: robot->getVisualization<OSGVisualization>(visuMode)->getOSGVisualization().
+    const VirtualRobot::RobotPtr robot =
+        VirtualRobot::RobotIO::loadRobot((simox::test::projectDataDir() / "robots/demo_arm/demo_arm.xml").string());
+    const auto visualization = robot->getVisualization<VirtualRobot::OSGVisualization>(VirtualRobot::SceneObject::Full);
+    osg::ref_ptr<osg::Group> osgRobot = new osg::Group;
+    osg::Node* visualisationNode = visualization->getOSGVisualization();
+    osgRobot->addChild(visualisationNode);
+    ASSERT_GT(visualization->getNumberOfNodes(), 0u);
+    // One transform per visualization node (and one per declared frame, after them).
+    ASSERT_GE(visualisationNode->asGroup()->getNumChildren(), visualization->getNumberOfNodes());
+    // The transform of the flange's mesh follows a joint change after update().
+    const VirtualRobot::RobotNodePtr joint = robot->getRobotNode("Joint1");
+    const std::vector<VirtualRobot::VisualizationNodePtr>& nodes = visualization->getVisualizationNodes();
+    const Eigen::Vector3d before = translationOf(*itemAt(*visualisationNode, static_cast<unsigned int>(nodes.size() - 1)));
+    robot->setJointValue(joint, 1.0f);
+    visualization->update();
+    const Eigen::Vector3d after = translationOf(*itemAt(*visualisationNode, static_cast<unsigned int>(nodes.size() - 1)));
+    const Eigen::Vector3d expected = nodes.back()->getGlobalPose().block<3, 1>(0, 3).cast<double>();
+    EXPECT_TRUE(after.isApprox(expected, 1e-5)) << after.transpose() << " vs " << expected.transpose();
+    EXPECT_GT((after - before).norm(), 1.0) << "Joint1 moves the last mesh (it is off the Joint1 axis)";
 }
