@@ -103,6 +103,14 @@ OSGViewerWidget::OSGViewerWidget(osg::Node* scene, QWidget* parent) : QOpenGLWid
 
 OSGViewerWidget::~OSGViewerWidget()
 {
+    if (!context())
+    {
+        // Never shown: no GL objects exist, and OSG must not look for a context to free them in.
+        viewer_->getCamera()->setGraphicsContext(nullptr);
+        viewer_ = nullptr;
+        window_ = nullptr;
+        return;
+    }
     // OSG releases its GL objects (buffers, display lists) in the widget's context.
     makeCurrent();
     viewer_->setSceneData(nullptr);

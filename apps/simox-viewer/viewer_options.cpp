@@ -1,0 +1,136 @@
+#include "viewer_options.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace simox::viewer
+{
+
+namespace
+{
+
+int parseSize(const std::string& flag, const std::string& text)
+{
+    char* end = nullptr;
+    const long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || value < 16 || value > 8192)
+        throw UsageError(flag + " expects a whole number of pixels in [16, 8192], got '" + text +
+                         "'");
+    return static_cast<int>(value);
+}
+
+std::pair<std::string, float> parseJointValue(const std::string& text)
+{
+    const std::size_t equals = text.find('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == text.size())
+        throw UsageError("--set expects NODE=VALUE, got '" + text + "'");
+    const std::string valueText = text.substr(equals + 1);
+    char* end = nullptr;
+    const float value = std::strtof(valueText.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(value))
+        throw UsageError("--set " + text + ": expected a finite number after '=', got '" +
+                         valueText + "'");
+    return {text.substr(0, equals), value};
+}
+
+double parseCoordinate(const std::string& text)
+{
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(value))
+        throw UsageError("--camera expects six numbers (eye x y z, center x y z in mm), got '" +
+                         text + "'");
+    return value;
+}
+
+VirtualRobot::SceneObject::VisualizationType parseMode(const std::string& text)
+{
+    if (text == "full")
+        return VirtualRobot::SceneObject::Full;
+    if (text == "collision")
+        return VirtualRobot::SceneObject::Collision;
+    if (text == "collisiondata")
+        return VirtualRobot::SceneObject::CollisionData;
+    throw UsageError("--mode expects full, collision or collisiondata, got '" + text + "'");
+}
+
+} // namespace
+
+ViewerOptions parseViewerOptions(const std::vector<std::string>& arguments)
+{
+    ViewerOptions options;
+    for (std::size_t i = 0; i < arguments.size(); ++i)
+    {
+        const std::string& argument = arguments[i];
+        auto value = [&]() -> const std::string&
+        {
+            if (i + 1 >= arguments.size())
+                throw UsageError(argument + " needs a value");
+            return arguments[++i];
+        };
+        if (argument == "--help" || argument == "-h")
+            options.help = true;
+        else if (argument == "--screenshot")
+            options.screenshot = value();
+        else if (argument == "--width")
+            options.width = parseSize(argument, value());
+        else if (argument == "--height")
+            options.height = parseSize(argument, value());
+        else if (argument == "--set")
+            options.jointValues.push_back(parseJointValue(value()));
+        else if (argument == "--mode")
+            options.settings.drawing.mode = parseMode(value());
+        else if (argument == "--frames")
+            options.settings.drawing.allFrames = true;
+        else if (argument == "--grasps")
+            options.settings.graspSet = ViewSettings::kAllGraspSets;
+        else if (argument == "--hand")
+        {
+            options.settings.graspSet = ViewSettings::kAllGraspSets;
+            options.settings.showHand = true;
+        }
+        else if (argument == "--camera")
+        {
+            Eigen::Vector3d eye, center;
+            for (int k = 0; k < 3; ++k)
+                eye[k] = parseCoordinate(value());
+            for (int k = 0; k < 3; ++k)
+                center[k] = parseCoordinate(value());
+            if ((eye - center).norm() < 1e-6)
+                throw UsageError("--camera: the eye and the center must differ");
+            options.camera = std::make_pair(eye, center);
+        }
+        else if (argument == "--data-path")
+            options.dataPaths.push_back(value());
+        else if (!argument.empty() && argument[0] == '-')
+            throw UsageError("unknown option '" + argument + "'");
+        else if (!options.file.empty())
+            throw UsageError("one file at a time: got '" + options.file + "' and '" + argument +
+                             "'");
+        else
+            options.file = argument;
+    }
+    if (options.screenshot && options.file.empty())
+        throw UsageError("--screenshot needs a robot, object or scene file to load");
+    return options;
+}
+
+std::string viewerUsage()
+{
+    return "usage: simox-viewer [FILE] [options]\n"
+           "Shows a Simox robot, object or scene (OpenSceneGraph in a Qt window).\n"
+           "  --screenshot OUT.png  load FILE, render one frame to OUT.png and quit (no display "
+           "needed)\n"
+           "  --width W --height H  the picture's size for --screenshot (default 800 x 600)\n"
+           "  --set NODE=VALUE      set a joint before showing (radians, mm); repeatable\n"
+           "  --camera EX EY EZ CX CY CZ  look from eye at center (mm, z up) instead of framing "
+           "everything\n"
+           "  --mode MODE           full (default), collision or collisiondata\n"
+           "  --frames              draw a coordinate frame at every robot node\n"
+           "  --grasps              draw the TCP frames of all grasp sets of the objects\n"
+           "  --hand                as --grasps, and the end effector at each grasp\n"
+           "  --data-path DIR       another folder to resolve file names against; repeatable\n"
+           "  -h, --help            this text\n";
+}
+
+} // namespace simox::viewer

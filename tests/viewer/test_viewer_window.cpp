@@ -1,0 +1,166 @@
+// The viewer's window driven like a user: load, move a slider, switch modes and frames, use
+// the end effector panel, grab the view. Runs under the HeadlessDisplay (Xvfb) when there is
+// no display.
+
+#include "eef_panel.hpp"
+#include "joint_panel.hpp"
+#include "loaded_model.hpp"
+#include "main_window.hpp"
+
+#include <VirtualRobot/EndEffector/EndEffector.h>
+#include <VirtualRobot/Nodes/RobotNode.h>
+#include <VirtualRobot/Robot.h>
+#include <VirtualRobot/RobotConfig.h>
+#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/plugins/osg_qt/osg_viewer_widget.hpp>
+#include <simox/visualization/headless_display.hpp>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QPushButton>
+#include <QSlider>
+#include <QStatusBar>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+namespace
+{
+
+using simox::viewer::MainWindow;
+
+std::string demoArm()
+{
+    return std::string(SIMOX_PROJECT_DATA_DIR) + "/robots/demo_arm/demo_arm.xml";
+}
+
+/// One display and one QApplication for the process (Qt allows one).
+class ViewerWindowTest : public ::testing::Test
+{
+  protected:
+    static void SetUpTestSuite()
+    {
+        qunsetenv("QT_QPA_PLATFORM");
+        display_ = simox::visualization::HeadlessDisplay::acquire();
+        static int argc = 1;
+        static char name[] = "test_viewer_window";
+        static char* argv[] = {name, nullptr};
+        application_ = new QApplication(argc, argv);
+    }
+    static void TearDownTestSuite()
+    {
+        delete application_;
+        application_ = nullptr;
+        display_.reset();
+    }
+
+    static std::shared_ptr<simox::visualization::HeadlessDisplay> display_;
+    static QApplication* application_;
+};
+
+std::shared_ptr<simox::visualization::HeadlessDisplay> ViewerWindowTest::display_;
+QApplication* ViewerWindowTest::application_ = nullptr;
+
+TEST_F(ViewerWindowTest, SliderMovesTheJointWithoutRebuildingTheScene)
+{
+    MainWindow window;
+    window.openFile(demoArm());
+    ASSERT_NE(window.model(), nullptr);
+    const VirtualRobot::RobotPtr robot = window.model()->robots().at(0);
+    ASSERT_TRUE(window.jointPanel().selectNodeSet("DemoArm: Arm"));
+    QSlider* slider = window.jointPanel().sliderFor("Joint2");
+    ASSERT_NE(slider, nullptr);
+    const int rebuilds = window.sceneRebuilds();
+    const Eigen::Vector3f elbowBefore =
+        robot->getRobotNode("Joint4")->getGlobalPose().block<3, 1>(0, 3);
+
+    // Joint2's limits are +-120 degrees: 750 of 1000 steps is +60 degrees.
+    slider->setValue(750);
+    EXPECT_NEAR(robot->getRobotNode("Joint2")->getJointValue(), M_PI / 3.0, 1e-3);
+    EXPECT_EQ(window.sceneRebuilds(), rebuilds)
+        << "a joint move should only move the OSG transforms";
+    // The elbow (400 mm above the shoulder) swings about y: x = 400 sin 60, z = 340 + 400 cos 60.
+    const Eigen::Vector3f elbow = robot->getRobotNode("Joint4")->getGlobalPose().block<3, 1>(0, 3);
+    EXPECT_NEAR(elbow.z(), 340.0f + 400.0f * 0.5f, 0.5f);
+    EXPECT_NEAR(std::abs(elbow.x()), 400.0f * std::sqrt(3.0f) / 2.0f, 0.5f);
+    EXPECT_GT((elbow - elbowBefore).norm(), 100.0f);
+}
+
+TEST_F(ViewerWindowTest, ModeAndFramesChangeWhatIsDrawn)
+{
+    MainWindow window;
+    window.openFile(demoArm());
+    const VirtualRobot::RobotPtr robot = window.model()->robots().at(0);
+    // By default only the declared frames: demo_hand.xml declares one, at the TCP.
+    ASSERT_EQ(window.drawList().frames.size(), 1u);
+    EXPECT_EQ(window.drawList().frames[0].label, "TCP");
+
+    auto settings = window.settings();
+    settings.drawing.allFrames = true;
+    window.setSettings(settings);
+    EXPECT_EQ(window.drawList().frames.size(), robot->getRobotNodes().size());
+
+    settings.drawing.mode = VirtualRobot::SceneObject::CollisionData;
+    window.setSettings(settings);
+    ASSERT_FALSE(window.drawList().meshes.empty());
+    for (const auto& mesh : window.drawList().meshes)
+    {
+        EXPECT_EQ(mesh.style, simox::visualization::MeshStyle::Wireframe) << mesh.name;
+    }
+}
+
+TEST_F(ViewerWindowTest, EndEffectorPreshapeAndClose)
+{
+    MainWindow window;
+    window.openFile(demoArm());
+    const VirtualRobot::EndEffectorPtr hand = window.endEffectorPanel().currentEndEffector();
+    ASSERT_NE(hand, nullptr);
+    EXPECT_EQ(hand->getName(), "Hand");
+
+    window.endEffectorPanel().applyPreshape("Grasp");
+    const auto preshape = hand->getPreshape("Grasp");
+    ASSERT_NE(preshape, nullptr);
+    for (const auto& [node, value] : preshape->getRobotNodeJointValueMap())
+    {
+        EXPECT_NEAR(hand->getRobot()->getRobotNode(node)->getJointValue(), value, 1e-5f) << node;
+    }
+
+    // Closing either works (contacts reported) or says why not; it never throws out of the UI.
+    window.findChild<QPushButton*>("eef-close")->click();
+    const QString message = window.statusBar()->currentMessage();
+    EXPECT_TRUE(message.startsWith("Hand: closed") || message.startsWith("Hand: cannot close:"))
+        << message.toStdString();
+}
+
+TEST_F(ViewerWindowTest, GrabbedViewShowsTheRobot)
+{
+    MainWindow window;
+    window.openFile(demoArm());
+    window.setViewSize(200, 300);
+    window.show();
+    QElapsedTimer timer;
+    timer.start();
+    while (!window.view().context() && timer.elapsed() < 10000)
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    window.frameAll();
+    const simox::visualization::Image image = window.renderImage();
+    ASSERT_EQ(image.width, 200);
+    ASSERT_EQ(image.height, 300);
+    const double share = simox::visualization::coverage(image, {1.0f, 1.0f, 1.0f, 1.0f});
+    EXPECT_GT(share, 0.03);
+    EXPECT_LT(share, 0.6);
+}
+
+TEST_F(ViewerWindowTest, BadFileKeepsThePreviousModel)
+{
+    MainWindow window;
+    window.openFile(demoArm());
+    EXPECT_THROW(window.openFile("no_such_file.xml"), VirtualRobot::VirtualRobotException);
+    ASSERT_NE(window.model(), nullptr);
+    EXPECT_EQ(window.model()->robots().at(0)->getType(), "DemoArm");
+}
+
+} // namespace
