@@ -215,3 +215,18 @@ TEST(OsgRender, RefusesImpossibleSizes)
     options.width = 0;
     EXPECT_THROW(backend().render(DrawList{}, Camera{}, options), VirtualRobot::VirtualRobotException);
 }
+
+TEST(OsgRender, ABackendStillRendersAfterAnotherOneIsDestroyed)
+{
+    // Every backend object has its own context on the one per-process EGL display (or X display).
+    const BoxScene scene;
+    const Image reference = backend().render(scene.list, scene.camera, smallPicture());
+    {
+        simox::osgviz::OsgBackend other;
+        const Image fromOther = other.render(scene.list, scene.camera, smallPicture());
+        EXPECT_GT(silhouetteIoU(reference, fromOther, kWhite), 0.99);
+        EXPECT_FALSE(other.contextDescription().empty());
+    }
+    const Image after = backend().render(scene.list, scene.camera, smallPicture());
+    EXPECT_GT(silhouetteIoU(reference, after, kWhite), 0.99);
+}

@@ -135,7 +135,8 @@ class EglContext final : public OffscreenContext
             eglDestroySurface(display_, surface_);
         if (context_ != EGL_NO_CONTEXT)
             eglDestroyContext(display_, context_);
-        eglTerminate(display_);
+        // No eglTerminate: the platform display is one handle per process, shared by every
+        // backend object, and terminating it would break the contexts of the others.
     }
 
     osg::ref_ptr<osg::GraphicsContext> graphicsContext(int width, int height) override
