@@ -32,10 +32,10 @@ std::string slurp(const fs::path& file)
     return text.str();
 }
 
-ToolRun runTool(const simox::test::TempDir& dir, const std::string& arguments)
+ToolRun runTool(const simox::test::TempDir& dir, const std::string& arguments, const std::string& environment = "")
 {
     // No $DISPLAY: the osg backend must render without an X server.
-    const std::string command = "env -u DISPLAY " + std::string(SIMOX_TOOL) + " " + arguments + " > " +
+    const std::string command = "env -u DISPLAY " + environment + " " + std::string(SIMOX_TOOL) + " " + arguments + " > " +
                                 (dir.path / "out.txt").string() + " 2> " + (dir.path / "err.txt").string();
     const int raw = std::system(command.c_str());
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir.path / "out.txt"), slurp(dir.path / "err.txt")};
@@ -101,6 +101,21 @@ TEST(SimoxRender, UnknownBackendAndMissingOutputAreErrors)
                                              " --backend no-such-renderer -o " + (dir.path / "x.png").string());
     EXPECT_NE(noBackend.status, 0);
     EXPECT_NE(noBackend.err.find("no-such-renderer"), std::string::npos) << noBackend.err;
+}
+
+TEST(SimoxRender, NoGlContextIsAClearErrorNotACrash)
+{
+    // No EGL vendor library (glvnd finds none) and the GLX fallback switched off: nothing can
+    // render. The message lists what was tried; the exit status is 2, not a signal.
+    const simox::test::TempDir dir;
+    const fs::path png = dir.path / "never.png";
+    const ToolRun run = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") + " -o " + png.string(),
+                                "__EGL_VENDOR_LIBRARY_FILENAMES=" + (dir.path / "no-vendor.json").string() +
+                                    " SIMOX_OSG_CONTEXT=egl");
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_NE(run.err.find("no offscreen OpenGL context could be created"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("EGL"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(png));
 }
 
 #endif // SIMOX_TOOL
