@@ -18,6 +18,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QSlider>
 #include <QStatusBar>
@@ -152,6 +153,42 @@ TEST_F(ViewerWindowTest, GrabbedViewShowsTheRobot)
     const double share = simox::visualization::coverage(image, {1.0f, 1.0f, 1.0f, 1.0f});
     EXPECT_GT(share, 0.03);
     EXPECT_LT(share, 0.6);
+}
+
+TEST_F(ViewerWindowTest, DraggingTheMouseTurnsTheView)
+{
+    MainWindow window;
+    window.openFile(demoArm());
+    window.setViewSize(200, 300);
+    window.show();
+    QElapsedTimer timer;
+    timer.start();
+    while (!window.view().context() && timer.elapsed() < 10000)
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    window.frameAll();
+    const simox::visualization::Image before = window.renderImage();
+
+    // A left-button drag across half the view: the trackball turns the arm out of the picture's
+    // centre line, so its silhouette changes.
+    QWidget& view = window.view();
+    auto send = [&](QEvent::Type type, int x, Qt::MouseButtons buttons)
+    {
+        QMouseEvent event(
+            type, QPointF(x, 150), QPointF(x, 150), QPointF(view.mapToGlobal(QPoint(x, 150))),
+            type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, Qt::NoModifier);
+        QApplication::sendEvent(&view, &event);
+        window.renderImage(); // one frame per event, as repaints would run them
+    };
+    send(QEvent::MouseButtonPress, 40, Qt::LeftButton);
+    for (int x = 50; x <= 140; x += 10)
+        send(QEvent::MouseMove, x, Qt::LeftButton);
+    send(QEvent::MouseButtonRelease, 140, Qt::NoButton);
+    const simox::visualization::Image after = window.renderImage();
+
+    ASSERT_EQ(before.width, after.width);
+    const simox::geometry::Color white{1.0f, 1.0f, 1.0f, 1.0f};
+    EXPECT_LT(simox::visualization::silhouetteIoU(before, after, white), 0.9);
+    EXPECT_GT(simox::visualization::coverage(after, white), 0.005) << "the robot left the view";
 }
 
 TEST_F(ViewerWindowTest, BadFileKeepsThePreviousModel)
