@@ -67,9 +67,12 @@ struct MovedNode
     Eigen::Vector3d rssCenter;
 
     MovedNode(const ObbNode& n, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation)
-        : node(&n), axes(rotation * n.axes), center(rotation * n.center + translation),
+        : node(&n), center(rotation * n.center + translation),
           rssCenter(rotation * n.rssCenter + translation)
     {
+        // Column by column: matrix-vector products of fixed size inline fully.
+        for (int j = 0; j < 3; ++j)
+            axes.col(j) = rotation * n.axes.col(j);
     }
 };
 
@@ -89,7 +92,8 @@ bool boxesOverlap(const ObbNode& a, const MovedNode& y)
     for (int i = 0; i < 3; ++i)
     {
         t[i] = a.axes.col(i).dot(offset);
-        r.row(i).noalias() = a.axes.col(i).transpose() * axesB;
+        for (int j = 0; j < 3; ++j)
+            r(i, j) = a.axes.col(i).dot(axesB.col(j));
         // The epsilon keeps near-parallel edge axes from separating what touches.
         absR.row(i) = r.row(i).cwiseAbs().array() + 1e-12;
         if (std::abs(t[i]) > ea[i] + eb.dot(absR.row(i)))
@@ -134,7 +138,8 @@ double nodeDistanceLowerBound(const ObbNode& x, const MovedNode& y, double enoug
     for (int i = 0; i < 3; ++i)
     {
         t[i] = x.axes.col(i).dot(offset);
-        r.row(i).noalias() = x.axes.col(i).transpose() * y.axes;
+        for (int j = 0; j < 3; ++j)
+            r(i, j) = x.axes.col(i).dot(y.axes.col(j));
         absR.row(i) = r.row(i).cwiseAbs().array() + 1e-12;
         gap = std::max(gap, std::abs(t[i]) - ea[i] - eb.dot(absR.row(i)));
         if (gap >= enough)
@@ -144,7 +149,9 @@ double nodeDistanceLowerBound(const ObbNode& x, const MovedNode& y, double enoug
         gap = std::max(gap, std::abs(t.dot(r.col(j))) - ea.dot(absR.col(j)) - eb[j]);
     if (gap >= enough)
         return gap;
-    rss.t.noalias() = x.axes.transpose() * (y.rssCenter - x.rssCenter);
+    const Eigen::Vector3d rssOffset = y.rssCenter - x.rssCenter;
+    for (int i = 0; i < 3; ++i)
+        rss.t[i] = x.axes.col(i).dot(rssOffset);
     rss.halfA = x.rssHalf;
     rss.halfB = b.rssHalf;
     gap = std::max(gap, pqp::rectangleDistanceLowerBound(rss) - x.rssRadius - b.rssRadius);
@@ -374,17 +381,17 @@ CollisionResult PqpBackend::doCollide(const CollisionModel& a, const Eigen::Isom
 
     const std::size_t wanted = std::max<std::size_t>(request.maxContacts, 1);
     std::size_t found = 0;
-    // Pairs are tested before they are pushed: the node that stays fixed while the other is
-    // split is moved into the other tree's frame once for both children.
-    const Relative inverse = rel.inverse();
+    // Depth first; a pair is tested when it is popped, so that siblings of the first
+    // colliding pair are never tested.
     PairStack stack;
-    if (boxesOverlap(ta.nodes[0], MovedNode(tb.nodes[0], rel.rotation, rel.translation)))
-        stack.push({0, 0, 0.0});
+    stack.push({0, 0, 0.0});
     while (!stack.empty())
     {
         const NodePair pair = stack.pop();
         const ObbNode& na = ta.nodes[pair.a];
         const ObbNode& nb = tb.nodes[pair.b];
+        if (!boxesOverlap(na, MovedNode(nb, rel.rotation, rel.translation)))
+            continue;
         if (na.isLeaf() && nb.isLeaf())
         {
             const ObbTree::Triangle bInA = rel.apply(tb.triangles[nb.triangle]);
@@ -399,17 +406,13 @@ CollisionResult PqpBackend::doCollide(const CollisionModel& a, const Eigen::Isom
         }
         if (descendA(na, nb))
         {
-            const MovedNode fixed(nb, rel.rotation, rel.translation);
-            for (std::int32_t child : {na.firstChild + 1, na.firstChild})
-                if (boxesOverlap(ta.nodes[child], fixed))
-                    stack.push({child, pair.b, 0.0});
+            stack.push({na.firstChild + 1, pair.b, 0.0});
+            stack.push({na.firstChild, pair.b, 0.0});
         }
         else
         {
-            const MovedNode fixed(na, inverse.rotation, inverse.translation);
-            for (std::int32_t child : {nb.firstChild + 1, nb.firstChild})
-                if (boxesOverlap(tb.nodes[child], fixed))
-                    stack.push({pair.a, child, 0.0});
+            stack.push({pair.a, nb.firstChild + 1, 0.0});
+            stack.push({pair.a, nb.firstChild, 0.0});
         }
     }
     return result;
