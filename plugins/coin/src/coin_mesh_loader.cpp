@@ -1,5 +1,6 @@
 #include <simox/geometry/mesh_operations.hpp>
 #include <simox/plugins/coin/coin_mesh_loader.hpp>
+#include <simox/plugins/coin/coin_runtime.hpp>
 
 #include <VirtualRobot/VirtualRobotException.h>
 
@@ -18,28 +19,11 @@
 
 #include <array>
 #include <map>
-#include <mutex>
 
 namespace simox::coin
 {
 namespace
 {
-
-/// Coin keeps global state (the database, error handlers): one load at a time.
-std::mutex& coinMutex()
-{
-    static std::mutex mutex;
-    return mutex;
-}
-
-void initializeCoin()
-{
-    static std::once_flag once;
-    std::call_once(once, [] {
-        if (!SoDB::isInitialized())
-            SoDB::init();
-    });
-}
 
 /// Collects Coin's error messages during one read instead of printing them.
 class ErrorCapture
