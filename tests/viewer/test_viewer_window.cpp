@@ -12,12 +12,15 @@
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotConfig.h>
 #include <VirtualRobot/VirtualRobotException.h>
+#include <simox/plugins/osg/osg_scene_graph.hpp>
 #include <simox/plugins/osg_qt/osg_viewer_widget.hpp>
 #include <simox/visualization/headless_display.hpp>
 
 #include <QApplication>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QFrame>
+#include <QLayout>
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSlider>
@@ -189,6 +192,33 @@ TEST_F(ViewerWindowTest, DraggingTheMouseTurnsTheView)
     const simox::geometry::Color white{1.0f, 1.0f, 1.0f, 1.0f};
     EXPECT_LT(simox::visualization::silhouetteIoU(before, after, white), 0.9);
     EXPECT_GT(simox::visualization::coverage(after, white), 0.005) << "the robot left the view";
+}
+
+TEST_F(ViewerWindowTest, WidgetFillsAnEmptyFrameAsInTheManual)
+{
+    // RobotViewerOSG: osgRoot = new osg::Group; new osgViewerWidget(osgRoot, UI.frameViewer).
+    QFrame frame;
+    osg::ref_ptr<osg::Group> osgRoot = new osg::Group;
+    auto* widget = new VirtualRobot::osgViewerWidget(osgRoot.get(), &frame);
+    ASSERT_NE(frame.layout(), nullptr);
+    EXPECT_EQ(frame.layout()->indexOf(widget), 0);
+
+    simox::visualization::DrawList list;
+    const auto robot = simox::viewer::LoadedModel::load(demoArm())->robots().at(0);
+    simox::visualization::addRobot(list, *robot);
+    osgRoot->addChild(simox::osgviz::addDefaultLighting(simox::osgviz::toSceneGraph(list)));
+    frame.resize(240, 180);
+    frame.show();
+    QElapsedTimer timer;
+    timer.start();
+    while (!widget->context() && timer.elapsed() < 10000)
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    EXPECT_EQ(widget->size(), frame.size());
+    widget->viewAll();
+    const simox::visualization::Image image = widget->grabFrame();
+    ASSERT_EQ(image.width, 240);
+    ASSERT_EQ(image.height, 180);
+    EXPECT_GT(simox::visualization::coverage(image, {1.0f, 1.0f, 1.0f, 1.0f}), 0.01);
 }
 
 TEST_F(ViewerWindowTest, BadFileKeepsThePreviousModel)
