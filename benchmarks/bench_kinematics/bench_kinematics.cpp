@@ -1,8 +1,9 @@
 // bench_kinematics --robot FILE.xml --rns NAME --queries DIR [--json] [--limit N] [--kdl-limit N]
-//                  [--armar FILE]
+//                  [--ik LIST] [--no-kdl-ik] [--armar FILE] [--armar-ik N]
 // FK, Jacobian and IK on the shared bench robots (../shared/bench), side by side with KDL built
 // from the robot's JSON chain (FILE.json beside FILE.xml; metres inside KDL). Success: position
 // error < 0.1 mm, orientation error < 1e-3 rad, within the limits, checked by FK.
+#include <VirtualRobot/IK/GenericIKSolver.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/XML/RobotIO.h>
@@ -31,6 +32,8 @@
 #include <numeric>
 #include <random>
 #include <sstream>
+
+#include <time.h>
 
 namespace
 {
@@ -108,17 +111,27 @@ template <class F> double nsPerCall(std::size_t count, F&& call, std::size_t chu
     return median(perCall);
 }
 
+double threadCpuMicroseconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
+}
+
 struct IkStats
 {
     int solved = 0;
     int total = 0;
     std::vector<double> timesUs;
+    std::vector<double> cpuUs; ///< CPU time of the thread (robust against preemption on a loaded machine)
     nlohmann::json toJson() const
     {
         const double mean = timesUs.empty() ? 0.0 : std::accumulate(timesUs.begin(), timesUs.end(), 0.0) / timesUs.size();
         return {{"success_rate", total ? static_cast<double>(solved) / total : 0.0},
                 {"mean_us", mean},
                 {"median_us", median(timesUs)},
+                {"cpu_mean_us", cpuUs.empty() ? 0.0 : std::accumulate(cpuUs.begin(), cpuUs.end(), 0.0) / cpuUs.size()},
+                {"cpu_median_us", median(cpuUs)},
                 {"queries", total}};
     }
 };
@@ -139,13 +152,56 @@ bool withinLimits(const Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eig
     return true;
 }
 
+// GenericIKSolver (eSVDDamped) on ArmarIII TorsoRightArm as the original Simox was measured:
+// targets = FK of random configurations, 1 mm / 0.01 rad, the attempt from the initial
+// configuration plus up to 10 random restarts (maxLoops 11). Success verified by FK here again.
+nlohmann::json armarGenericIk(const std::string& file, std::size_t count)
+{
+    VirtualRobot::RobotPtr robot = VirtualRobot::RobotIO::loadRobot(file, VirtualRobot::RobotIO::eStructure);
+    VirtualRobot::RobotNodeSetPtr set = robot->getRobotNodeSet("TorsoRightArm");
+    const kin::JointGroup group(robot->model(), set->getSpec().nodes);
+    const simox::model::RobotData initial = robot->data();
+    std::mt19937_64 random(7);
+    std::vector<Eigen::Matrix4f> targets;
+    for (std::size_t k = 0; k < count; ++k)
+    {
+        Eigen::VectorXd q(group.size());
+        for (Eigen::Index j = 0; j < q.size(); ++j)
+            q[j] = group.lo[j] + (group.hi[j] - group.lo[j]) * (static_cast<double>(random() >> 11) * 0x1.0p-53);
+        group.setValues(robot->model(), robot->data(), q);
+        targets.push_back(robot->data().globalPose(set->getSpec().tcp).matrix().cast<float>());
+    }
+    VirtualRobot::GenericIKSolver solver(set, VirtualRobot::JacobiProvider::eSVDDamped);
+    solver.setMaximumError(1.0f, 0.01f);
+    solver.setRandomSeed(11);
+    IkStats stats;
+    for (const Eigen::Matrix4f& target : targets)
+    {
+        robot->data() = initial;
+        const double cpu0 = threadCpuMicroseconds();
+        const auto t0 = Clock::now();
+        const bool reported = solver.solve(target, VirtualRobot::IKSolver::All, 11);
+        stats.timesUs.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        stats.cpuUs.push_back(threadCpuMicroseconds() - cpu0);
+        ++stats.total;
+        simox::model::forwardKinematics(robot->model(), robot->data());
+        const simox::Pose& tcp = robot->data().globalPose(set->getSpec().tcp);
+        const Eigen::Matrix4d goal = target.cast<double>();
+        if (reported && (tcp.translation() - goal.block<3, 1>(0, 3)).norm() < 1.0 &&
+            kin::rotationAngle(tcp.linear(), goal.block<3, 3>(0, 0)) < 0.01)
+            ++stats.solved;
+    }
+    return stats.toJson();
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     std::string robotFile, rns = "Arm", queries, armarFile;
-    bool json = false;
-    std::size_t limit = 0, kdlLimit = 0;
+    bool json = false, kdlIk = true;
+    std::size_t limit = 0, kdlLimit = 0, armarIkQueries = 0;
+    std::string ikSolvers = "jacobian,jacobian_restarts,lm,lm_restarts";
     for (int i = 1; i < argc; ++i)
     {
         const std::string a = argv[i];
@@ -168,6 +224,12 @@ int main(int argc, char** argv)
             kdlLimit = std::stoul(next());
         else if (a == "--armar")
             armarFile = next();
+        else if (a == "--ik")
+            ikSolvers = "," + next() + ",";
+        else if (a == "--no-kdl-ik")
+            kdlIk = false;
+        else if (a == "--armar-ik")
+            armarIkQueries = std::stoul(next());
         else
         {
             std::cerr << "unknown option " << a << "\n";
@@ -177,7 +239,8 @@ int main(int argc, char** argv)
     if (robotFile.empty() || queries.empty())
     {
         std::cerr << "usage: bench_kinematics --robot FILE.xml --rns NAME --queries DIR [--json] [--limit N] "
-                     "[--kdl-limit N] [--armar ArmarIII.xml]\n";
+                     "[--kdl-limit N] [--ik jacobian,jacobian_restarts,lm,lm_restarts] [--no-kdl-ik] "
+                     "[--armar ArmarIII.xml] [--armar-ik N]\n";
         return 2;
     }
     const std::string stem = std::filesystem::path(robotFile).stem().string();
@@ -249,9 +312,11 @@ int main(int argc, char** argv)
             p.randomSeed = k;
             if (restarts > 0)
                 p.maxIterations = 500 * (restarts + 1);
+            const double cpu0 = threadCpuMicroseconds();
             const auto t0 = Clock::now();
             const simox::ik::IkResult r = solver.solve(p);
             stats.timesUs.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+            stats.cpuUs.push_back(threadCpuMicroseconds() - cpu0);
             ++stats.total;
             if (!r.success)
                 continue;
@@ -267,16 +332,23 @@ int main(int argc, char** argv)
         }
         return stats;
     };
+    ikSolvers = "," + ikSolvers + ",";
+    const auto wanted = [&](const std::string& name) { return ikSolvers.find("," + name + ",") != std::string::npos; };
     const simox::ik::JacobianIkSolver jacobianSolver;
-    out["ik"]["jacobian"] = runSolver(jacobianSolver, 0, 0.0).toJson();
-    out["ik"]["jacobian_restarts"] = runSolver(jacobianSolver, 50, 5000.0).toJson();
+    if (wanted("jacobian"))
+        out["ik"]["jacobian"] = runSolver(jacobianSolver, 0, 0.0).toJson();
+    if (wanted("jacobian_restarts"))
+        out["ik"]["jacobian_restarts"] = runSolver(jacobianSolver, 50, 5000.0).toJson();
 #ifdef SIMOX_HAVE_IK_LM
     const simox::ik::LmIkSolver lmSolver;
-    out["ik"]["lm"] = runSolver(lmSolver, 0, 0.0).toJson();
-    out["ik"]["lm_restarts"] = runSolver(lmSolver, 100, 5000.0).toJson();
+    if (wanted("lm"))
+        out["ik"]["lm"] = runSolver(lmSolver, 0, 0.0).toJson();
+    if (wanted("lm_restarts"))
+        out["ik"]["lm_restarts"] = runSolver(lmSolver, 100, 5000.0).toJson();
 #endif
     out["ik_rules"] = "jacobian, lm: one attempt from the given seed, <= 500 iterations (the bench's rule); "
-                      "*_restarts: random restarts allowed (<= 500 iterations per attempt, 5 ms budget)";
+                      "*_restarts: random restarts allowed (<= 500 iterations per attempt, 5 ms budget; lm counts "
+                      "the thread's CPU time). mean/median_us: wall clock; cpu_*: thread CPU time";
 
     // KDL from the JSON chain.
     std::ifstream jsonFile(std::filesystem::path(robotFile).replace_extension(".json"));
@@ -306,16 +378,18 @@ int main(int argc, char** argv)
     });
     IkStats kdlStats;
     const std::size_t kdlCount = kdlLimit > 0 ? std::min(kdlLimit, iks.size()) : iks.size();
-    for (std::size_t k = 0; k < kdlCount; ++k)
+    for (std::size_t k = 0; kdlIk && k < kdlCount; ++k)
     {
         const auto& row = iks[k];
         KDL::JntArray seed(static_cast<unsigned>(n)), result(static_cast<unsigned>(n));
         seed.data = Eigen::Map<const Eigen::VectorXd>(row.data() + 7, n);
         const KDL::Frame target(KDL::Rotation::Quaternion(row[4], row[5], row[6], row[3]),
                                 KDL::Vector(row[0] / 1000.0, row[1] / 1000.0, row[2] / 1000.0));
+        const double cpu0 = threadCpuMicroseconds();
         const auto t0 = Clock::now();
         ikSolver.CartToJnt(seed, target, result);
         kdlStats.timesUs.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        kdlStats.cpuUs.push_back(threadCpuMicroseconds() - cpu0);
         ++kdlStats.total;
         KDL::Frame reached;
         fk.JntToCart(result, reached);
@@ -326,7 +400,8 @@ int main(int argc, char** argv)
         if (posMm < 0.1 && angle < 1e-3 && withinLimits(result.data, group.lo, group.hi))
             ++kdlStats.solved;
     }
-    out["kdl"]["ik"]["nr_jl"] = kdlStats.toJson();
+    if (kdlIk)
+        out["kdl"]["ik"]["nr_jl"] = kdlStats.toJson();
 
     if (!armarFile.empty())
     {
@@ -350,6 +425,8 @@ int main(int argc, char** argv)
                 sink = sink + armData.globalPose(arm->tcp).translation().x();
             });
         }
+        if (armarIkQueries > 0 && arm)
+            out["armar_generic_ik"] = armarGenericIk(armarFile, armarIkQueries);
         std::vector<double> loadMs;
         for (int run = 0; run < 5; ++run)
         {

@@ -2,11 +2,13 @@
 // configurations, solutions checked by an independent FK), limits, hooks, the plugin kind.
 #include "kinematics_test_support.hpp"
 
+#include <VirtualRobot/CollisionDetection/CDManager.h>
 #include <VirtualRobot/Grasping/Grasp.h>
 #include <VirtualRobot/Grasping/GraspSet.h>
 #include <VirtualRobot/IK/DifferentialIK.h>
 #include <VirtualRobot/IK/GenericIKSolver.h>
 #include <VirtualRobot/ManipulationObject.h>
+#include <VirtualRobot/Obstacle.h>
 #include <VirtualRobot/Nodes/RobotNode.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotNodeSet.h>
@@ -144,8 +146,55 @@ TEST(GenericIKSolver, HooksRejectOrShortCut)
     // Called for each attempt that reached the tolerances, and only then.
     EXPECT_GE(validityCalls, 1);
     EXPECT_LE(validityCalls, 3);
-    solver.collisionDetection({});
+    solver.collisionDetection(std::function<bool()>());
     EXPECT_TRUE(solver.solve(pose, IKSolver::Position, 3));
+}
+
+// The manual's collisionDetection(cdm): a solution in collision with an obstacle is rejected and
+// the solver goes on from random starts until it finds one that is free.
+TEST(GenericIKSolver, CollisionDetectionThroughCDManager)
+{
+    RobotPtr robot = RobotIO::loadRobot(projectDataPath("robots/demo_arm/demo_arm.xml"), RobotIO::eCollisionModel);
+    RobotNodeSetPtr kc = robot->getRobotNodeSet("Arm");
+    ASSERT_TRUE(kc);
+    const std::vector<float> start{0.3f, 0.6f, 0.1f, 1.2f, 0.2f, 0.5f, 0.1f};
+    kc->setJointValues(start);
+    const Eigen::Matrix4f target = kc->getTCP()->getGlobalPose();
+    // A 120 mm box on the elbow: the start configuration (an exact solution) collides.
+    ObstaclePtr obstacle = Obstacle::createBox(120.0f, 120.0f, 120.0f);
+    obstacle->setGlobalPose(robot->getRobotNode("Joint4")->getGlobalPose());
+    CDManagerPtr cdm(new CDManager());
+    cdm->addCollisionPair(kc, obstacle);
+    ASSERT_TRUE(cdm->isInCollision());
+
+    GenericIKSolver solver(kc, JacobiProvider::eSVDDamped);
+    solver.setMaximumError(1.0f, 0.02f);
+    solver.setRandomSeed(3);
+    // Without the check the solver keeps the colliding start: it already reaches the target.
+    ASSERT_TRUE(solver.solve(target, IKSolver::Position, 50));
+    EXPECT_TRUE(cdm->isInCollision());
+
+    solver.collisionDetection(cdm);
+    kc->setJointValues(start);
+    ASSERT_TRUE(solver.solve(target, IKSolver::Position, 50));
+    EXPECT_FALSE(cdm->isInCollision());
+    EXPECT_LT(errorByFk(*robot, kc->getTCP()->getIndex(), target).first, 1.0);
+    EXPECT_TRUE(kc->checkJointLimits(kc->getJointValuesEigen()));
+    EXPECT_GT((kc->getJointValuesEigen() - Eigen::Map<const Eigen::VectorXf>(start.data(), 7)).norm(), 0.05f);
+
+    // A box around the target itself: every solution puts the last link into it.
+    ObstaclePtr aroundTarget = Obstacle::createBox(400.0f, 400.0f, 400.0f, {}, "around_target");
+    aroundTarget->setGlobalPose(target);
+    CDManagerPtr blocked(new CDManager());
+    blocked->addCollisionPair(kc, aroundTarget);
+    ASSERT_TRUE(blocked->isInCollision());
+    solver.collisionDetection(blocked);
+    kc->setJointValues(start);
+    EXPECT_FALSE(solver.solve(target, IKSolver::Position, 5));
+
+    solver.collisionDetection(CDManagerPtr()); // null: no check
+    kc->setJointValues(start);
+    EXPECT_TRUE(solver.solve(target, IKSolver::Position, 5));
 }
 
 // Round trips through the plugin interface: targets = FK of random configurations.

@@ -61,6 +61,50 @@ void expectJacobianMatchesFiniteDifferences(const std::string& file, const std::
     ::testing::Test::RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
+// The chain update (axis-aligned joints by column mixing with the inline sin/cos) against a
+// plain composition parent * local * AngleAxis(q, axis), also for angles of many turns.
+void expectChainUpdateMatchesReference(const std::string& file, const std::string& setName)
+{
+    const auto m = loadStructure(file);
+    const model::NodeSetSpec* set = m->findNodeSet(setName);
+    ASSERT_NE(set, nullptr) << setName;
+    const kin::JointGroup group(*m, set->nodes);
+    model::RobotData data(*m);
+    data.enforceJointLimits = false;
+    std::mt19937_64 random(9);
+    std::uniform_real_distribution<double> angle(-40.0, 40.0);
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        Eigen::VectorXd q = randomConfiguration(group, random);
+        if (trial % 2 == 1)
+            for (Eigen::Index i = 0; i < q.size(); ++i)
+                q[i] = angle(random);
+        group.setValues(*m, data, q);
+        for (std::size_t i = 0; i < m->numberOfNodes(); ++i)
+        {
+            const model::Node& node = m->nodes()[i];
+            const Pose& parent = node.parent == model::kNoIndex ? data.basePose : data.globalPose(node.parent);
+            const double value = node.jointIndex == model::kNoIndex ? 0.0 : data.q[node.jointIndex];
+            const Pose reference = parent * node.localTransform * model::jointMotion(node.joint, value);
+            ASSERT_LT((data.globalPose(static_cast<model::NodeIndex>(i)).matrix() - reference.matrix()).cwiseAbs().maxCoeff(),
+                      1e-9)
+                << file << " node " << node.name << " trial " << trial;
+        }
+    }
+}
+
+TEST(ChainUpdate, MatchesPlainCompositionOnFourRobots)
+{
+    expectChainUpdateMatchesReference(projectDataPath("robots/demo_arm/demo_arm.xml"), "Arm");
+    for (const auto& [file, set] : {std::pair<std::string, std::string>{sharedPath("bench/robots/panda.xml"), "Arm"},
+                                    {sharedPath("bench/robots/ur5.xml"), "Arm"},
+                                    {sharedPath("data/simox/robots/ArmarIII/ArmarIII.xml"), "TorsoRightArm"}})
+    {
+        if (std::filesystem::exists(file))
+            expectChainUpdateMatchesReference(file, set);
+    }
+}
+
 TEST(Jacobian, PandaMatchesFiniteDifferences)
 {
     SIMOX_SKIP_IF_MISSING(sharedPath("bench/robots/panda.xml"));

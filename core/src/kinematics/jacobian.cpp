@@ -1,3 +1,5 @@
+#include "../model/sin_cos.hpp"
+
 #include <simox/kinematics/jacobian.hpp>
 #include <simox/model/kinematics.hpp>
 
@@ -15,6 +17,114 @@ int selectedRowCount(unsigned selection)
     return ((selection & X) ? 1 : 0) + ((selection & Y) ? 1 : 0) + ((selection & Z) ? 1 : 0) +
            ((selection & Orientation) ? 3 : 0);
 }
+
+namespace
+{
+
+// Entries this close to 0 or +-1 are taken as exact (cos(pi/2) = 6e-17 in double): the
+// difference is below the rounding of the products it replaces.
+constexpr double kExactTolerance = 1e-15;
+
+JointGroup::UpdateStep makeUpdateStep(const model::RobotModel& model, NodeIndex index)
+{
+    const model::Node& node = model.node(index);
+    JointGroup::UpdateStep step;
+    step.node = index;
+    step.parent = node.parent;
+    step.q = node.jointIndex;
+    step.rotation = node.localTransform.linear();
+    step.translation = node.localTransform.translation();
+    step.axis = node.joint.axis;
+    step.offset = node.joint.offset;
+    bool permutation = true;
+    for (int j = 0; j < 3 && permutation; ++j)
+    {
+        int row = -1;
+        for (int r = 0; r < 3; ++r)
+        {
+            const double v = step.rotation(r, j);
+            if (std::abs(std::abs(v) - 1.0) <= kExactTolerance && row < 0)
+                row = r;
+            else if (std::abs(v) > kExactTolerance)
+                permutation = false;
+        }
+        if (row < 0)
+            permutation = false;
+        else
+        {
+            step.permutation[j] = static_cast<std::int8_t>(row);
+            step.permutationSign[j] = step.rotation(row, j) < 0.0 ? -1.0 : 1.0;
+        }
+    }
+    if (!permutation)
+        step.permutation[0] = -1;
+    using Motion = JointGroup::UpdateStep::Motion;
+    const Eigen::Vector3d& a = node.joint.axis;
+    switch (node.joint.type)
+    {
+    case model::JointType::Fixed:
+        step.motion = Motion::Fixed;
+        break;
+    case model::JointType::Prismatic:
+        step.motion = Motion::Prismatic;
+        break;
+    case model::JointType::Revolute:
+        step.motion = Motion::AxisAligned;
+        // Same column pairs as the model's update: z mixes 0/1, x mixes 1/2, y mixes 2/0.
+        if (a.x() == 0.0 && a.y() == 0.0)
+            step.first = 0, step.second = 1, step.sign = a.z() < 0 ? -1.0 : 1.0;
+        else if (a.y() == 0.0 && a.z() == 0.0)
+            step.first = 1, step.second = 2, step.sign = a.x() < 0 ? -1.0 : 1.0;
+        else if (a.x() == 0.0 && a.z() == 0.0)
+            step.first = 2, step.second = 0, step.sign = a.y() < 0 ? -1.0 : 1.0;
+        else
+            step.motion = Motion::Revolute;
+        break;
+    }
+    return step;
+}
+
+// global = parent * local * motion(q), with the shortcuts prepared in the step.
+inline void applyUpdateStep(const JointGroup::UpdateStep& step, const model::RobotData& data, const Pose& parent,
+                            Pose& out)
+{
+    const auto P = parent.linear();
+    if (step.permutation[0] >= 0)
+    {
+        for (int j = 0; j < 3; ++j)
+            out.linear().col(j) = step.permutationSign[j] * P.col(step.permutation[j]);
+    }
+    else
+    {
+        out.linear().noalias() = P * step.rotation;
+    }
+    out.translation().noalias() = P * step.translation;
+    out.translation() += parent.translation();
+    using Motion = JointGroup::UpdateStep::Motion;
+    switch (step.motion)
+    {
+    case Motion::Fixed:
+        return;
+    case Motion::AxisAligned:
+    {
+        double s = 0.0, c = 1.0;
+        model::detail::sinCos(data.q[step.q] + step.offset, s, c);
+        s *= step.sign;
+        const Eigen::Vector3d c0 = out.linear().col(step.first), c1 = out.linear().col(step.second);
+        out.linear().col(step.first) = c * c0 + s * c1;
+        out.linear().col(step.second) = c * c1 - s * c0;
+        return;
+    }
+    case Motion::Revolute:
+        out.linear() = out.linear() * Eigen::AngleAxisd(data.q[step.q] + step.offset, step.axis).toRotationMatrix();
+        return;
+    case Motion::Prismatic:
+        out.translation() += out.linear() * (step.axis * (data.q[step.q] + step.offset));
+        return;
+    }
+}
+
+} // namespace
 
 JointGroup::JointGroup(const model::RobotModel& model, std::vector<NodeIndex> groupNodes)
     : nodes(std::move(groupNodes))
@@ -52,6 +162,9 @@ JointGroup::JointGroup(const model::RobotModel& model, std::vector<NodeIndex> gr
         updateRoots.push_back(node);
         coveredEnd = model.node(node).subtreeEnd;
     }
+    for (NodeIndex root : updateRoots)
+        for (NodeIndex i = root; i < model.node(root).subtreeEnd; ++i)
+            updateSteps.push_back(makeUpdateStep(model, i));
 }
 
 void JointGroup::getValues(const model::RobotData& data, Eigen::VectorXd& out) const
@@ -79,8 +192,11 @@ void JointGroup::setValues(const model::RobotModel& model, model::RobotData& dat
         const double v = values[static_cast<Eigen::Index>(i)];
         data.q[qIndex[i]] = data.enforceJointLimits ? model::applyJointLimits(model.node(nodes[i]).joint, v) : v;
     }
-    for (NodeIndex root : updateRoots)
-        model::updateSubtree(model, data, root);
+    for (const UpdateStep& step : updateSteps)
+    {
+        const Pose& parent = step.parent == model::kNoIndex ? data.basePose : data.globalPoses[static_cast<std::size_t>(step.parent)];
+        applyUpdateStep(step, data, parent, data.globalPoses[static_cast<std::size_t>(step.node)]);
+    }
 }
 
 void JointGroup::clampToLimits(Eigen::VectorXd& values) const

@@ -1,3 +1,5 @@
+#include "sin_cos.hpp"
+
 #include <simox/model/kinematics.hpp>
 
 #include <VirtualRobot/VirtualRobotException.h>
@@ -27,18 +29,27 @@ inline void composeGlobalPose(const Node& node, double q, const Pose& parentGlob
     {
         const double angle = q + joint.offset;
         const Eigen::Vector3d& a = joint.axis;
+        // Axis-aligned joints (the common case) mix two columns: about z columns 0 and 1, about
+        // x columns 1 and 2, about y columns 2 and 0; a negative axis turns the other way.
+        int first = -1, second = -1;
+        double sign = 1.0;
         if (a.x() == 0.0 && a.y() == 0.0)
-        {
-            // Rotation about +-z: mix columns 0 and 1.
-            const double c = std::cos(angle), s = std::sin(angle) * (a.z() < 0 ? -1.0 : 1.0);
-            const Eigen::Vector3d c0 = out.linear().col(0), c1 = out.linear().col(1);
-            out.linear().col(0) = c * c0 + s * c1;
-            out.linear().col(1) = c * c1 - s * c0;
-        }
-        else
+            first = 0, second = 1, sign = a.z() < 0 ? -1.0 : 1.0;
+        else if (a.y() == 0.0 && a.z() == 0.0)
+            first = 1, second = 2, sign = a.x() < 0 ? -1.0 : 1.0;
+        else if (a.x() == 0.0 && a.z() == 0.0)
+            first = 2, second = 0, sign = a.y() < 0 ? -1.0 : 1.0;
+        if (first < 0)
         {
             out.linear() = out.linear() * Eigen::AngleAxisd(angle, a).toRotationMatrix();
+            return;
         }
+        double s = 0.0, c = 1.0;
+        detail::sinCos(angle, s, c);
+        s *= sign;
+        const Eigen::Vector3d c0 = out.linear().col(first), c1 = out.linear().col(second);
+        out.linear().col(first) = c * c0 + s * c1;
+        out.linear().col(second) = c * c1 - s * c0;
         return;
     }
     case JointType::Prismatic:

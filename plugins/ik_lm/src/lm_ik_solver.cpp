@@ -4,112 +4,193 @@
 
 #include <Eigen/Cholesky>
 
-#include <chrono>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
+#include <vector>
+
+#include <time.h>
 
 namespace simox::ik
 {
+namespace
+{
+// The time budget counts this thread's CPU time: on a loaded machine a solve may be preempted
+// for milliseconds, which must not end it early (nor be billed to it).
+double threadCpuMicroseconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
+}
+
+// Buffers of one solve, sized once, so that iterations allocate nothing.
+struct Workspace
+{
+    explicit Workspace(Eigen::Index n)
+        : J(6, n), A(n, n), M(n, n), g(n), rhs(n), dq(n), step(n), q(n), candidate(n), best(n), ldlt(n),
+          frozen(static_cast<std::size_t>(n), 0)
+    {
+    }
+    Eigen::MatrixXd J, A, M;
+    Eigen::VectorXd g, rhs, dq, step, q, candidate, best;
+    Eigen::LDLT<Eigen::MatrixXd> ldlt;
+    std::vector<char> frozen;
+};
+
+} // namespace
 
 IkResult LmIkSolver::doSolve(const IkProblem& problem) const
 {
-    const auto start = std::chrono::steady_clock::now();
+    const double start = threadCpuMicroseconds();
     IkChain chain(problem);
     const Eigen::Index n = chain.dof();
+    const Eigen::VectorXd& lo = problem.lowerLimits;
+    const Eigen::VectorXd& hi = problem.upperLimits;
     std::mt19937_64 random(problem.randomSeed);
-    Eigen::Matrix<double, 6, 1> weights;
+    kinematics::Vector6d weights;
     weights << 1.0, 1.0, 1.0, radianWeight, radianWeight, radianWeight;
-
-    Eigen::MatrixXd J(6, n), A(n, n), damped(n, n);
-    Eigen::VectorXd g(n), dq(n), q = chain.seed(), candidate(n);
-    Eigen::LDLT<Eigen::MatrixXd> ldlt(n);
-    chain.clampToLimits(q);
-    chain.setQ(q);
-
-    kinematics::Vector6d e = weights.cwiseProduct(kinematics::poseError(chain.pose(), problem.target));
-    double cost = e.squaredNorm();
-    double lambda = initialDamping;
-    double stallReference = cost;
-    int sinceProgress = 0;
-    bool needJacobian = true;
-    // The tolerances on the weighted error, checked before the exact FK verification.
-    const double positionTolerance = problem.positionTolerance;
-    const double rotationTolerance = problem.orientationTolerance * radianWeight;
+    Workspace w(n);
 
     IkResult result;
-    result.attempts = 1;
-    for (result.iterations = 0; result.iterations < problem.maxIterations; ++result.iterations)
-    {
-        if (e.head<3>().norm() < positionTolerance && e.tail<3>().norm() < rotationTolerance)
+    double bestCost = std::numeric_limits<double>::infinity();
+    int iterations = 0;
+    const auto timeLeft = [&] {
+        return problem.timeBudgetUs <= 0.0 ||
+               threadCpuMicroseconds() - start < problem.timeBudgetUs;
+    };
+
+    // The bounded damped step: solve (A + lambda I) dq = g; a joint sitting at a limit that dq
+    // pushes further out is frozen (its row and column removed) and the rest solved again, so
+    // the other joints compensate instead of the whole step being bent by clamping.
+    const auto boundedStep = [&](double lambda) {
+        std::fill(w.frozen.begin(), w.frozen.end(), 0);
+        for (Eigen::Index pass = 0; pass <= n; ++pass)
         {
-            verifySolution(problem, q, result);
-            if (result.success)
+            w.M = w.A;
+            w.M.diagonal().array() += lambda;
+            w.rhs = w.g;
+            for (Eigen::Index i = 0; i < n; ++i)
             {
-                result.message = "converged";
-                return result;
+                if (!w.frozen[static_cast<std::size_t>(i)])
+                    continue;
+                w.M.row(i).setZero();
+                w.M.col(i).setZero();
+                w.M(i, i) = 1.0;
+                w.rhs[i] = 0.0;
+            }
+            w.ldlt.compute(w.M);
+            w.dq = w.ldlt.solve(w.rhs);
+            bool changed = false;
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                auto& frozen = w.frozen[static_cast<std::size_t>(i)];
+                if (frozen || chain.wraps(i))
+                    continue;
+                const double range = hi[i] - lo[i];
+                const bool atLower = w.q[i] <= lo[i] + 1e-9 * range && w.dq[i] < 0.0;
+                const bool atUpper = w.q[i] >= hi[i] - 1e-9 * range && w.dq[i] > 0.0;
+                if (atLower || atUpper)
+                {
+                    frozen = 1;
+                    changed = true;
+                }
+            }
+            if (!changed)
+                break;
+        }
+        // Joints not at a limit may still cross one: the step stops there.
+        for (Eigen::Index i = 0; i < n; ++i)
+            w.step[i] = chain.wraps(i) ? w.dq[i] : std::clamp(w.q[i] + w.dq[i], lo[i], hi[i]) - w.q[i];
+    };
+
+    while (iterations < problem.maxIterations)
+    {
+        // One attempt: from the seed first, then from random configurations.
+        ++result.attempts;
+        w.q = result.attempts == 1 ? chain.seed() : chain.randomConfiguration(random);
+        chain.clampToLimits(w.q);
+        chain.setQ(w.q);
+        kinematics::Vector6d e = weights.cwiseProduct(kinematics::poseError(chain.pose(), problem.target));
+        double cost = 0.5 * e.squaredNorm();
+        double lambda = -1.0; // set from J^T J at the first Jacobian
+        double nu = 2.0;
+        double stallReference = cost;
+        int sinceProgress = 0;
+        bool needJacobian = true;
+        bool stalled = false;
+        while (!stalled && iterations < problem.maxIterations)
+        {
+            if (e.head<3>().norm() < problem.positionTolerance &&
+                e.tail<3>().norm() < problem.orientationTolerance * radianWeight)
+            {
+                verifySolution(problem, w.q, result);
+                result.iterations = iterations;
+                if (result.success)
+                {
+                    result.message = "converged";
+                    return result;
+                }
+                break; // reached but refused (e.g. by problem.isValid): try elsewhere
+            }
+            ++iterations;
+            if (needJacobian)
+            {
+                chain.jacobian(w.J);
+                w.J = weights.asDiagonal() * w.J;
+                w.A.noalias() = w.J.transpose() * w.J;
+                w.g.noalias() = w.J.transpose() * e;
+                needJacobian = false;
+                if (lambda < 0.0)
+                    lambda = initialDamping * std::max(w.A.diagonal().maxCoeff(), 1e-12);
+            }
+            boundedStep(lambda);
+            w.candidate = w.q + w.step;
+            chain.clampToLimits(w.candidate); // wraps revolute joints with a full-turn range
+            chain.setQ(w.candidate);
+            const kinematics::Vector6d next =
+                weights.cwiseProduct(kinematics::poseError(chain.pose(), problem.target));
+            const double nextCost = 0.5 * next.squaredNorm();
+            // Gain ratio: actual over predicted decrease of the linear model.
+            const double predicted = w.step.dot(w.g) - 0.5 * w.step.dot(w.A * w.step);
+            const double rho = predicted > 0.0 ? (cost - nextCost) / predicted : -1.0;
+            if (rho > 0.0 && nextCost < cost)
+            {
+                w.q = w.candidate;
+                e = next;
+                cost = nextCost;
+                const double t = 2.0 * rho - 1.0;
+                lambda *= std::max(1.0 / 3.0, 1.0 - t * t * t);
+                nu = 2.0;
+                needJacobian = true;
+            }
+            else
+            {
+                chain.setQ(w.q);
+                lambda *= nu;
+                nu *= 2.0;
+            }
+            if (cost < stallFactor * stallReference)
+            {
+                stallReference = cost;
+                sinceProgress = 0;
+            }
+            else if (++sinceProgress >= stallIterations || w.step.squaredNorm() < 1e-24)
+            {
+                stalled = true;
             }
         }
-        const bool stalled = sinceProgress >= stallIterations || lambda > 1e8;
-        if (stalled)
+        if (cost < bestCost)
         {
-            const bool timeLeft =
-                problem.timeBudgetUs <= 0.0 ||
-                std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() <
-                    problem.timeBudgetUs;
-            if (result.attempts > problem.maxRestarts || !timeLeft)
-                break;
-            ++result.attempts;
-            q = chain.randomConfiguration(random);
-            chain.setQ(q);
-            e = weights.cwiseProduct(kinematics::poseError(chain.pose(), problem.target));
-            cost = stallReference = e.squaredNorm();
-            lambda = initialDamping;
-            sinceProgress = 0;
-            needJacobian = true;
+            bestCost = cost;
+            w.best = w.q;
         }
-        if (needJacobian)
-        {
-            chain.jacobian(J);
-            J = weights.asDiagonal() * J;
-            A.noalias() = J.transpose() * J;
-            g.noalias() = J.transpose() * e;
-            needJacobian = false;
-        }
-        // Marquardt's scaling (damping relative to the diagonal) plus a small absolute term, so
-        // that zero columns stay solvable.
-        damped = A;
-        const double floor = 1e-9 * (A.trace() / static_cast<double>(n) + 1.0);
-        damped.diagonal() += lambda * A.diagonal() + Eigen::VectorXd::Constant(n, floor + lambda);
-        ldlt.compute(damped);
-        dq = ldlt.solve(g);
-        candidate = q + dq;
-        chain.clampToLimits(candidate);
-        chain.setQ(candidate);
-        const kinematics::Vector6d next = weights.cwiseProduct(kinematics::poseError(chain.pose(), problem.target));
-        const double nextCost = next.squaredNorm();
-        if (nextCost < cost)
-        {
-            q = candidate;
-            e = next;
-            cost = nextCost;
-            lambda = std::max(lambda * 0.25, 1e-12);
-            needJacobian = true;
-        }
-        else
-        {
-            chain.setQ(q);
-            lambda *= 8.0;
-        }
-        if (cost < 0.99 * stallReference)
-        {
-            stallReference = cost;
-            sinceProgress = 0;
-        }
-        else
-        {
-            ++sinceProgress;
-        }
+        if (result.attempts > problem.maxRestarts || !timeLeft())
+            break;
     }
-    verifySolution(problem, q, result);
+    verifySolution(problem, w.best.size() == n && std::isfinite(bestCost) ? w.best : w.q, result);
+    result.iterations = iterations;
     result.message = result.success ? "converged" : "no solution within the iteration budget";
     return result;
 }

@@ -33,6 +33,9 @@ class SIMOX_CORE_EXPORT AdvancedIKSolver : public IKSolver
     /// `isValid()` (called with the robot at the candidate) must be true for a success, e.g. a
     /// collision check through a CDManager.
     void collisionDetection(std::function<bool()> isValid);
+    /// The manual's form: a candidate counts only when `cdm` reports no collision for it (the
+    /// solver then tries the next random start). Null removes the check.
+    void collisionDetection(const CDManagerPtr& cdm);
     void setRandomSeed(unsigned seed) { random_.seed(seed); }
 
     GraspPtr getLastGrasp() const { return lastGrasp_; }

@@ -29,6 +29,8 @@ class SIMOX_CORE_EXPORT IkChain
 
     /// Clamps into the limits; revolute joints whose range spans a full turn wrap first.
     void clampToLimits(Eigen::VectorXd& q) const;
+    /// True when joint i is revolute with a full-turn range (clampToLimits wraps it).
+    bool wraps(Eigen::Index i) const { return wraps_[static_cast<std::size_t>(i)]; }
     /// A uniform random configuration within the limits (u in [0,1) per joint).
     template <class Random> Eigen::VectorXd randomConfiguration(Random& random) const
     {

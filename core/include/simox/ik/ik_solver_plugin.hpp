@@ -42,7 +42,8 @@ struct IkProblem
     /// Random restarts after the attempt from the seed (0: one attempt, the benchmark's rule);
     /// maxIterations counts all attempts together.
     int maxRestarts = 0;
-    /// Stop restarting after this many microseconds (<= 0: no time limit).
+    /// Stop restarting after this many microseconds (<= 0: no time limit). Solvers may count the
+    /// calling thread's CPU time (the lm plugin does), so that preemption does not end a solve.
     double timeBudgetUs = 0.0;
     std::uint64_t randomSeed = 0;
     /// Optional check of a candidate (e.g. collision free); a solution must pass it.

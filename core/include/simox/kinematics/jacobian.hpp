@@ -45,6 +45,26 @@ struct SIMOX_CORE_EXPORT JointGroup
     std::vector<NodeIndex> updateRoots;
     bool hasPropagation = false;       ///< then setValues falls back to model::setJointValues
 
+    /// One node of the update ranges, prepared for a cheap pose update: the local rotation as a
+    /// signed column permutation when it is one (DH frames: rotations by 0 or +-90 degrees), the
+    /// joint motion as a mix of two columns for axis-aligned revolute joints.
+    struct UpdateStep
+    {
+        Eigen::Matrix3d rotation;      ///< local rotation (used when permutation[0] < 0)
+        Eigen::Vector3d translation;   ///< local translation
+        Eigen::Vector3d axis;          ///< joint axis (general revolute, prismatic)
+        double offset = 0.0;
+        NodeIndex node = model::kNoIndex;
+        NodeIndex parent = model::kNoIndex; ///< kNoIndex: the base pose
+        model::JointIndex q = model::kNoIndex;
+        std::int8_t permutation[3] = {-1, -1, -1}; ///< column j of the local rotation is +-e_permutation[j]
+        double permutationSign[3] = {1.0, 1.0, 1.0};
+        enum class Motion : std::uint8_t { Fixed, AxisAligned, Revolute, Prismatic } motion = Motion::Fixed;
+        std::int8_t first = 0, second = 1; ///< AxisAligned: the columns the rotation mixes
+        double sign = 1.0;                 ///< AxisAligned: -1 for a negative axis
+    };
+    std::vector<UpdateStep> updateSteps; ///< preorder, parents before children
+
     JointGroup() = default;
     JointGroup(const model::RobotModel& model, std::vector<NodeIndex> nodes);
     Eigen::Index size() const { return static_cast<Eigen::Index>(nodes.size()); }

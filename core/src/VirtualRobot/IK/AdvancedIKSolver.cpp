@@ -1,3 +1,4 @@
+#include <VirtualRobot/CollisionDetection/CDManager.h>
 #include <VirtualRobot/EndEffector/EndEffector.h>
 #include <VirtualRobot/Grasping/Grasp.h>
 #include <VirtualRobot/Grasping/GraspSet.h>
@@ -29,6 +30,16 @@ void AdvancedIKSolver::setReachabilityCheck(std::function<bool(const Eigen::Matr
 }
 
 void AdvancedIKSolver::collisionDetection(std::function<bool()> isValid) { isValid_ = std::move(isValid); }
+
+void AdvancedIKSolver::collisionDetection(const CDManagerPtr& cdm)
+{
+    if (!cdm)
+    {
+        isValid_ = nullptr;
+        return;
+    }
+    isValid_ = [cdm] { return !cdm->isInCollision(); };
+}
 
 EndEffectorPtr AdvancedIKSolver::findEndEffector() const
 {
