@@ -4,6 +4,7 @@
 
 #include <VirtualRobot/VirtualRobotException.h>
 
+#include <Inventor/C/errors/debugerror.h>
 #include <Inventor/SbViewportRegion.h>
 #include <Inventor/actions/SoGLRenderAction.h>
 #include <Inventor/elements/SoGLCacheContextElement.h>
@@ -143,6 +144,36 @@ class EglPbuffer
     EGLContext context_ = EGL_NO_CONTEXT;
 };
 
+/// Coin's GL glue asks for the current GLX context on every new context and warns when there is
+/// none; with EGL there never is. This drops that one warning while it lives and passes every
+/// other message on to the handler that was installed before.
+class GlxWarningFilter
+{
+  public:
+    GlxWarningFilter()
+    {
+        previous_ = cc_debugerror_get_handler(&previousData_);
+        cc_debugerror_set_handler_callback(&GlxWarningFilter::onMessage, this);
+    }
+    ~GlxWarningFilter() { cc_debugerror_set_handler_callback(previous_, previousData_); }
+    GlxWarningFilter(const GlxWarningFilter&) = delete;
+    GlxWarningFilter& operator=(const GlxWarningFilter&) = delete;
+
+  private:
+    static void onMessage(const cc_debugerror* error, void* data)
+    {
+        const auto* self = static_cast<GlxWarningFilter*>(data);
+        const char* text = cc_string_get_text(cc_error_get_debug_string(&error->super));
+        if (text != nullptr && std::strstr(text, "glxglue_isdirect") != nullptr)
+            return;
+        if (self->previous_ != nullptr)
+            self->previous_(error, self->previousData_);
+    }
+
+    cc_debugerror_cb* previous_ = nullptr;
+    void* previousData_ = nullptr;
+};
+
 /// Call with coinMutex() held.
 viz::Image renderLocked(SoNode& content, const viz::Camera& camera,
                         const viz::RenderOptions& options)
@@ -165,6 +196,7 @@ viz::Image renderLocked(SoNode& content, const viz::Camera& camera,
     root->addChild(&content);
 
     const EglPbuffer context(options.width, options.height);
+    const GlxWarningFilter quiet;
     glViewport(0, 0, options.width, options.height);
     glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
