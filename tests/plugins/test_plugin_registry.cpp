@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <simox/plugin/config.hpp>
+#include <simox/plugin/guarded_call.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_registry.hpp>
 #include <stdexcept>
@@ -196,6 +197,39 @@ TEST(PluginLifetime, ObjectKeepsItsLibraryLoadedAfterTheRegistryIsGone)
     EXPECT_EQ(greeter->greet("after"), "hello from the plugin library, after");
     greeter.reset();
     EXPECT_FALSE(isLoaded(file)) << "the last object's deleter should release the library";
+}
+
+TEST(PluginLifetime, AnExceptionFromAPluginOutlivesTheLibrary)
+{
+    const std::string file = fixture("greeter_hello.so");
+    std::exception_ptr caught;
+    {
+        PluginRegistry registry;
+        ASSERT_TRUE(registry.loadLibrary(file).loaded());
+        std::shared_ptr<Greeter> greeter = registry.create<Greeter>("hello");
+        try
+        {
+            simox::plugin::guardedCall(Greeter::kPluginKind, "hello", [&] { return greeter->greet(""); });
+        }
+        catch (...)
+        {
+            caught = std::current_exception();
+        }
+    }
+    ASSERT_FALSE(isLoaded(file)) << "the plugin is gone while its error is still held";
+    ASSERT_TRUE(caught);
+    try
+    {
+        std::rethrow_exception(caught);
+    }
+    catch (const VirtualRobot::VirtualRobotException& e)
+    {
+        EXPECT_STREQ(e.what(), "fixture.cpp:7: nobody to greet");
+        EXPECT_EQ(e.file(), "fixture.cpp");
+        EXPECT_EQ(e.line(), 7);
+    }
+    // Destroying `caught` here runs the exception's destructor: the plugin's copy would be unmapped.
+    caught = nullptr;
 }
 
 TEST(PluginLifetime, RefusedLibrariesAreUnloaded)

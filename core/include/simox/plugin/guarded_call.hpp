@@ -9,7 +9,10 @@ namespace simox::plugin
 
 /// Runs `call` (a call into plugin code) and converts whatever it throws into a
 /// VirtualRobotException that names the plugin, so callers only ever see the library's own
-/// exception type. A VirtualRobotException passes through unchanged.
+/// exception type. A VirtualRobotException keeps its message but is thrown anew here: the
+/// original object was made by plugin code (with the plugin's copy of the inline destructor),
+/// and destroying it after the plugin's library is
+/// unloaded (an exception that ends a program) would call into unmapped code.
 template <class Call>
 auto guardedCall(const char* kind, const std::string& pluginName, Call&& call) -> decltype(call())
 {
@@ -17,9 +20,11 @@ auto guardedCall(const char* kind, const std::string& pluginName, Call&& call) -
     {
         return call();
     }
-    catch (const VirtualRobot::VirtualRobotException&)
+    catch (const VirtualRobot::VirtualRobotException& e)
     {
-        throw;
+        if (e.file().empty())
+            throw VirtualRobot::VirtualRobotException(e.message());
+        throw VirtualRobot::VirtualRobotException(e.file(), e.line(), e.message());
     }
     catch (const std::exception& e)
     {
