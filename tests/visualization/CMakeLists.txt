@@ -1,1 +1,1 @@
-simox_add_test(test_visualization_core SOURCES test_draw_list.cpp test_camera.cpp test_png.cpp test_scene_drawing.cpp)
+simox_add_test(test_visualization_core SOURCES test_draw_list.cpp test_camera.cpp test_png.cpp test_scene_drawing.cpp test_headless_display.cpp)

@@ -2,9 +2,9 @@
 
 #include <VirtualRobot/VirtualRobotException.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
@@ -35,6 +35,23 @@ std::weak_ptr<HeadlessDisplay>& sharedDisplay()
 {
     static std::weak_ptr<HeadlessDisplay> display;
     return display;
+}
+
+// The full path of `program` found on $PATH, or "" when it is not there.
+std::string findOnPath(const std::string& program)
+{
+    const char* path = std::getenv("PATH");
+    std::string dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
+    std::size_t begin = 0;
+    while (begin <= dirs.size())
+    {
+        const std::size_t end = std::min(dirs.find(':', begin), dirs.size());
+        const std::string candidate = (end > begin ? dirs.substr(begin, end - begin) : ".") + "/" + program;
+        if (::access(candidate.c_str(), X_OK) == 0)
+            return candidate;
+        begin = end + 1;
+    }
+    return "";
 }
 
 [[noreturn]] void fail(const std::string& why)
@@ -81,30 +98,41 @@ std::shared_ptr<HeadlessDisplay> HeadlessDisplay::acquire(double timeoutSeconds)
         }
     }
 
-    // Xvfb writes the display number it picked to the descriptor given by -displayfd.
-    int pipeFds[2];
-    if (::pipe(pipeFds) != 0)
+    const std::string xvfb = findOnPath("Xvfb");
+    if (xvfb.empty())
+        fail(std::string(display->hadPreviousDisplay_ ? "$DISPLAY (" + display->previousDisplay_ + ") does not answer"
+                                                      : "$DISPLAY is not set") +
+             " and Xvfb is not installed (install the Debian package xvfb)");
+
+    // Xvfb writes the display number it picked to the descriptor given by -displayfd. It runs
+    // under a small shell that also reads a "lifeline" pipe on its stdin: when this process ends
+    // in any way (even SIGKILL) the pipe closes and the shell stops Xvfb, so no server is left
+    // behind by a crashed test.
+    int numberPipe[2], lifeline[2];
+    if (::pipe(numberPipe) != 0 || ::pipe2(lifeline, O_CLOEXEC) != 0)
         fail(std::string("pipe: ") + std::strerror(errno));
-    ::fcntl(pipeFds[0], F_SETFD, FD_CLOEXEC);
-    const std::string fdText = std::to_string(pipeFds[1]);
-    const char* argv[] = {"Xvfb", "-displayfd", fdText.c_str(), "-screen", "0", "1920x1080x24",
-                          "-nolisten", "tcp", "-noreset", nullptr};
+    ::fcntl(numberPipe[0], F_SETFD, FD_CLOEXEC);
+    const std::string fdText = std::to_string(numberPipe[1]);
+    const std::string script = "\"$0\" -displayfd \"$1\" -screen 0 1920x1080x24 -nolisten tcp -noreset "
+                               "</dev/null >/dev/null 2>&1 & x=$!; eval \"exec $1>&-\"; read _; kill $x; wait $x";
+    const char* argv[] = {"/bin/sh", "-c", script.c_str(), xvfb.c_str(), fdText.c_str(), nullptr};
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, lifeline[0], 0);
     posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
     pid_t pid = 0;
-    const int spawned = ::posix_spawnp(&pid, "Xvfb", &actions, nullptr, const_cast<char* const*>(argv), environ);
+    const int spawned = ::posix_spawn(&pid, "/bin/sh", &actions, nullptr, const_cast<char* const*>(argv), environ);
     posix_spawn_file_actions_destroy(&actions);
-    ::close(pipeFds[1]);
+    ::close(numberPipe[1]);
+    ::close(lifeline[0]);
     if (spawned != 0)
     {
-        ::close(pipeFds[0]);
-        fail(std::string(display->hadPreviousDisplay_ ? "$DISPLAY (" + display->previousDisplay_ + ") does not answer"
-                                                      : "$DISPLAY is not set") +
-             " and Xvfb could not be started (" + std::strerror(spawned) + "; install the Debian package xvfb)");
+        ::close(numberPipe[0]);
+        ::close(lifeline[1]);
+        fail(std::string("could not start Xvfb through /bin/sh: ") + std::strerror(spawned));
     }
+    const int pipeFds[1] = {numberPipe[0]};
 
     std::string number;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
@@ -123,13 +151,14 @@ std::shared_ptr<HeadlessDisplay> HeadlessDisplay::acquire(double timeoutSeconds)
     ::close(pipeFds[0]);
     if (number.empty() || number.back() != '\n')
     {
-        ::kill(pid, SIGTERM);
+        ::close(lifeline[1]); // the shell stops Xvfb
         ::waitpid(pid, nullptr, 0);
         fail("Xvfb did not report a display within " + std::to_string(timeoutSeconds) + " s");
     }
     number.pop_back();
     display->name_ = ":" + number;
     display->serverPid_ = pid;
+    display->lifeline_ = lifeline[1];
     ::setenv("DISPLAY", display->name_.c_str(), 1);
     sharedDisplay() = display;
     return display;
@@ -139,7 +168,7 @@ HeadlessDisplay::~HeadlessDisplay()
 {
     if (serverPid_ <= 0)
         return;
-    ::kill(serverPid_, SIGTERM);
+    ::close(lifeline_); // the shell reads end-of-file and stops Xvfb
     ::waitpid(serverPid_, nullptr, 0);
     if (hadPreviousDisplay_)
         ::setenv("DISPLAY", previousDisplay_.c_str(), 1);

@@ -38,7 +38,8 @@ class SIMOX_CORE_EXPORT HeadlessDisplay
     std::string name_;
     std::string previousDisplay_;
     bool hadPreviousDisplay_ = false;
-    int serverPid_ = 0;
+    int serverPid_ = 0; ///< the shell supervising Xvfb
+    int lifeline_ = -1; ///< closing it stops Xvfb
 };
 
 } // namespace simox::visualization
