@@ -1,0 +1,97 @@
+// `simox ik` run as a user runs it: the agreed JSON keys, a solution that an independent FK pass
+// confirms, for the lm plugin and the built-in jacobian solver, and exit status 1 when the target
+// is out of reach.
+#include "kinematics_test_support.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace simox::test
+{
+namespace
+{
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct ToolRun
+{
+    int status;
+    std::string out;
+};
+
+ToolRun simoxIk(const std::string& arguments)
+{
+    const fs::path dir = fs::temp_directory_path() / ("simox-ik-command-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string command = std::string(SIMOX_TOOL) + " ik " + arguments + " > " + (dir / "out.txt").string() +
+                                " 2> " + (dir / "err.txt").string();
+    const int raw = std::system(command.c_str());
+    std::ifstream in(dir / "out.txt");
+    std::stringstream text;
+    text << in.rdbuf();
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+}
+
+std::string targetArgument(const Pose& pose)
+{
+    const Eigen::Quaterniond q(pose.linear());
+    std::ostringstream out;
+    out.precision(17);
+    out << pose.translation().x() << ' ' << pose.translation().y() << ' ' << pose.translation().z() << ' ' << q.w()
+        << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
+    return out.str();
+}
+
+TEST(SimoxIkCommand, SolutionsReachTheTargetByFk)
+{
+    const std::string file = sharedPath("bench/robots/panda.xml");
+    SIMOX_SKIP_IF_MISSING(file);
+    const auto m = loadStructure(file);
+    const model::NodeSetSpec* set = m->findNodeSet("Arm");
+    ASSERT_NE(set, nullptr);
+    const kinematics::JointGroup group(*m, set->nodes);
+    model::RobotData data(*m);
+    Eigen::VectorXd reference(7);
+    reference << 0.4, -0.3, 0.2, -2.0, 0.3, 1.6, 0.5;
+    group.setValues(*m, data, reference);
+    const Pose target = data.globalPose(set->tcp);
+    for (const std::string solver : {"lm", "jacobian"})
+    {
+        const ToolRun run = simoxIk(file + " --rns Arm --target " + targetArgument(target) + " --solver " + solver +
+                                    " --seed 5 --json");
+        ASSERT_EQ(run.status, 0) << solver << ": " << run.out;
+        const json j = json::parse(run.out);
+        for (const char* key : {"success", "q", "pos_error_mm", "rot_error_rad", "time_us"})
+            EXPECT_TRUE(j.contains(key)) << key;
+        EXPECT_TRUE(j.at("success").get<bool>());
+        EXPECT_EQ(j.at("solver"), solver);
+        const std::vector<double> q = j.at("q").get<std::vector<double>>();
+        ASSERT_EQ(q.size(), 7u);
+        model::RobotData check(*m);
+        check.enforceJointLimits = false;
+        group.setValues(*m, check, Eigen::Map<const Eigen::VectorXd>(q.data(), 7));
+        EXPECT_TRUE(group.withinLimits(Eigen::Map<const Eigen::VectorXd>(q.data(), 7)));
+        const Pose& reached = check.globalPose(set->tcp);
+        const double positionError = (reached.translation() - target.translation()).norm();
+        EXPECT_LT(positionError, 0.1) << solver;
+        EXPECT_LT(kinematics::rotationAngle(reached.linear(), target.linear()), 1e-3) << solver;
+        EXPECT_NEAR(j.at("pos_error_mm").get<double>(), positionError, 1e-6);
+        EXPECT_GT(j.at("time_us").get<double>(), 0.0);
+    }
+    // 5 m away: out of the Panda's reach (about 0.9 m).
+    Pose far = target;
+    far.translation().x() += 5000.0;
+    const ToolRun run = simoxIk(file + " --rns Arm --target " + targetArgument(far) + " --solver lm --restarts 2 --json");
+    EXPECT_EQ(run.status, 1) << run.out;
+    const json j = json::parse(run.out);
+    EXPECT_FALSE(j.at("success").get<bool>());
+    EXPECT_GT(j.at("pos_error_mm").get<double>(), 4000.0);
+}
+
+} // namespace
+} // namespace simox::test
