@@ -25,24 +25,84 @@ double threadCpuMicroseconds()
     return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
 }
 
-// Buffers of one solve, sized once, so that iterations allocate nothing.
-struct Workspace
+// Buffers of one solve, sized once, so that iterations allocate nothing. With MaxDof > 0 the
+// small matrices live inside the workspace (fixed capacity, no heap, Eigen's fixed-size kernels).
+template <int MaxDof> struct Workspace
 {
+    using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxDof, MaxDof>;
+    using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxDof, 1>;
     explicit Workspace(Eigen::Index n)
-        : J(6, n), A(n, n), M(n, n), g(n), rhs(n), dq(n), step(n), q(n), candidate(n), best(n), ldlt(n),
+        : J(6, n), Jw(6, n), A(n, n), M(n, n), unfactored(n, n), g(n), rhs(n), dq(n), step(n), q(n), candidate(n), best(n), ldlt(n),
           frozen(static_cast<std::size_t>(n), 0)
     {
     }
-    Eigen::MatrixXd J, A, M;
-    Eigen::VectorXd g, rhs, dq, step, q, candidate, best;
-    Eigen::LDLT<Eigen::MatrixXd> ldlt;
+    Eigen::MatrixXd J; ///< IkChain's Jacobian type
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, MaxDof> Jw; ///< weighted copy
+    Matrix A, M, unfactored;
+    Vector g, rhs, dq, step;
+    Eigen::VectorXd q, candidate, best;
+    Eigen::LDLT<Matrix> ldlt;
     std::vector<char> frozen;
 };
+
+template <int MaxDof> IkResult solveLm(const LmIkSolver& solver, const IkProblem& problem);
+
+// Solves M x = b for a symmetric positive definite M (n <= a dozen) by Cholesky in place on M's
+// lower triangle: for these sizes plain loops beat Eigen's blocked kernels several times over.
+// False when M is not numerically positive definite.
+template <class Matrix, class Vector> bool choleskySolve(Matrix& M, const Vector& b, Vector& x)
+{
+    const Eigen::Index n = M.rows();
+    for (Eigen::Index j = 0; j < n; ++j)
+    {
+        double d = M(j, j);
+        for (Eigen::Index k = 0; k < j; ++k)
+            d -= M(j, k) * M(j, k);
+        if (!(d > 0.0))
+            return false;
+        d = std::sqrt(d);
+        M(j, j) = d;
+        for (Eigen::Index i = j + 1; i < n; ++i)
+        {
+            double v = M(i, j);
+            for (Eigen::Index k = 0; k < j; ++k)
+                v -= M(i, k) * M(j, k);
+            M(i, j) = v / d;
+        }
+    }
+    for (Eigen::Index i = 0; i < n; ++i) // L y = b
+    {
+        double v = b[i];
+        for (Eigen::Index k = 0; k < i; ++k)
+            v -= M(i, k) * x[k];
+        x[i] = v / M(i, i);
+    }
+    for (Eigen::Index i = n - 1; i >= 0; --i) // L^T x = y
+    {
+        double v = x[i];
+        for (Eigen::Index k = i + 1; k < n; ++k)
+            v -= M(k, i) * x[k];
+        x[i] = v / M(i, i);
+    }
+    return true;
+}
 
 } // namespace
 
 IkResult LmIkSolver::doSolve(const IkProblem& problem) const
 {
+    // Arms up to 12 joints take the fixed-capacity path.
+    if (problem.dof <= 12)
+        return solveLm<12>(*this, problem);
+    return solveLm<Eigen::Dynamic>(*this, problem);
+}
+
+namespace
+{
+
+template <int MaxDof> IkResult solveLm(const LmIkSolver& solver, const IkProblem& problem)
+{
+    const double radianWeight = solver.radianWeight;
     const double start = threadCpuMicroseconds();
     IkChain chain(problem);
     const Eigen::Index n = chain.dof();
@@ -51,7 +111,7 @@ IkResult LmIkSolver::doSolve(const IkProblem& problem) const
     std::mt19937_64 random(problem.randomSeed);
     kinematics::Vector6d weights;
     weights << 1.0, 1.0, 1.0, radianWeight, radianWeight, radianWeight;
-    Workspace w(n);
+    Workspace<MaxDof> w(n);
 
     IkResult result;
     double bestCost = std::numeric_limits<double>::infinity();
@@ -80,8 +140,12 @@ IkResult LmIkSolver::doSolve(const IkProblem& problem) const
                 w.M(i, i) = 1.0;
                 w.rhs[i] = 0.0;
             }
-            w.ldlt.compute(w.M);
-            w.dq = w.ldlt.solve(w.rhs);
+            w.unfactored = w.M;
+            if (!choleskySolve(w.M, w.rhs, w.dq))
+            {
+                w.ldlt.compute(w.unfactored);
+                w.dq = w.ldlt.solve(w.rhs);
+            }
             bool changed = false;
             for (Eigen::Index i = 0; i < n; ++i)
             {
@@ -138,12 +202,17 @@ IkResult LmIkSolver::doSolve(const IkProblem& problem) const
             if (needJacobian)
             {
                 chain.jacobian(w.J);
-                w.J = weights.asDiagonal() * w.J;
-                w.A.noalias() = w.J.transpose() * w.J;
-                w.g.noalias() = w.J.transpose() * e;
+                w.Jw.noalias() = weights.asDiagonal() * w.J;
+                // J^T J and J^T e by plain loops (symmetric; 6 rows).
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    for (Eigen::Index j = 0; j <= i; ++j)
+                        w.A(i, j) = w.A(j, i) = w.Jw.col(i).dot(w.Jw.col(j));
+                    w.g[i] = w.Jw.col(i).dot(e);
+                }
                 needJacobian = false;
                 if (lambda < 0.0)
-                    lambda = initialDamping * std::max(w.A.diagonal().maxCoeff(), 1e-12);
+                    lambda = solver.initialDamping * std::max(w.A.diagonal().maxCoeff(), 1e-12);
             }
             boundedStep(lambda);
             w.candidate = w.q + w.step;
@@ -153,7 +222,10 @@ IkResult LmIkSolver::doSolve(const IkProblem& problem) const
                 weights.cwiseProduct(kinematics::poseError(chain.pose(), problem.target));
             const double nextCost = 0.5 * next.squaredNorm();
             // Gain ratio: actual over predicted decrease of the linear model.
-            const double predicted = w.step.dot(w.g) - 0.5 * w.step.dot(w.A * w.step);
+            double curvature = 0.0; // step^T A step
+            for (Eigen::Index i = 0; i < n; ++i)
+                curvature += w.step[i] * w.A.row(i).dot(w.step);
+            const double predicted = w.step.dot(w.g) - 0.5 * curvature;
             const double rho = predicted > 0.0 ? (cost - nextCost) / predicted : -1.0;
             if (rho > 0.0 && nextCost < cost)
             {
@@ -171,12 +243,12 @@ IkResult LmIkSolver::doSolve(const IkProblem& problem) const
                 lambda *= nu;
                 nu *= 2.0;
             }
-            if (cost < stallFactor * stallReference)
+            if (cost < solver.stallFactor * stallReference)
             {
                 stallReference = cost;
                 sinceProgress = 0;
             }
-            else if (++sinceProgress >= stallIterations || w.step.squaredNorm() < 1e-24)
+            else if (++sinceProgress >= solver.stallIterations || w.step.squaredNorm() < 1e-24)
             {
                 stalled = true;
             }
@@ -194,5 +266,7 @@ IkResult LmIkSolver::doSolve(const IkProblem& problem) const
     result.message = result.success ? "converged" : "no solution within the iteration budget";
     return result;
 }
+
+} // namespace
 
 } // namespace simox::ik
