@@ -194,6 +194,39 @@ nlohmann::json armarGenericIk(const std::string& file, std::size_t count)
     return stats.toJson();
 }
 
+// The facade GenericIKSolver (eSVDDamped, step 0.3, <= 500 steps) under the bench's rule: one attempt
+// from the given seed, 0.1 mm / 1e-3 rad, success verified by FK here again.
+nlohmann::json facadeGenericIk(const std::shared_ptr<const simox::model::RobotModel>& model, const std::string& rns,
+                               const std::vector<std::vector<double>>& queries)
+{
+    VirtualRobot::RobotPtr robot = VirtualRobot::Robot::create(model);
+    VirtualRobot::RobotNodeSetPtr set = robot->getRobotNodeSet(rns);
+    const kin::JointGroup group(robot->model(), set->getSpec().nodes);
+    VirtualRobot::GenericIKSolver solver(set, VirtualRobot::JacobiProvider::eSVDDamped);
+    solver.setMaximumError(0.1f, 1e-3f);
+    solver.setupJacobian(0.3f, 500);
+    IkStats stats;
+    for (const auto& row : queries)
+    {
+        const Eigen::Index n = group.size();
+        group.setValues(robot->model(), robot->data(), Eigen::Map<const Eigen::VectorXd>(row.data() + 7, n));
+        const simox::Pose goal = simox::math::translation(Eigen::Vector3d(row[0], row[1], row[2])) *
+                                 simox::math::rotation(Eigen::Quaterniond(row[3], row[4], row[5], row[6]).toRotationMatrix());
+        const double cpu0 = threadCpuMicroseconds();
+        const auto t0 = Clock::now();
+        const bool reported = solver.solve(goal.matrix().cast<float>(), VirtualRobot::IKSolver::All, 1);
+        stats.timesUs.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        stats.cpuUs.push_back(threadCpuMicroseconds() - cpu0);
+        ++stats.total;
+        simox::model::forwardKinematics(robot->model(), robot->data());
+        const simox::Pose& tcp = robot->data().globalPose(set->getSpec().tcp);
+        if (reported && (tcp.translation() - goal.translation()).norm() < 0.1 &&
+            kin::rotationAngle(tcp.linear(), goal.linear()) < 1e-3)
+            ++stats.solved;
+    }
+    return stats.toJson();
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -239,7 +272,7 @@ int main(int argc, char** argv)
     if (robotFile.empty() || queries.empty())
     {
         std::cerr << "usage: bench_kinematics --robot FILE.xml --rns NAME --queries DIR [--json] [--limit N] "
-                     "[--kdl-limit N] [--ik jacobian,jacobian_restarts,lm,lm_restarts] [--no-kdl-ik] "
+                     "[--kdl-limit N] [--ik jacobian,jacobian_restarts,lm,lm_restarts,generic_ik_facade] [--no-kdl-ik] "
                      "[--armar ArmarIII.xml] [--armar-ik N]\n";
         return 2;
     }
@@ -337,6 +370,8 @@ int main(int argc, char** argv)
     const simox::ik::JacobianIkSolver jacobianSolver;
     if (wanted("jacobian"))
         out["ik"]["jacobian"] = runSolver(jacobianSolver, 0, 0.0).toJson();
+    if (wanted("generic_ik_facade"))
+        out["ik"]["generic_ik_facade"] = facadeGenericIk(model, rns, iks);
     if (wanted("jacobian_restarts"))
         out["ik"]["jacobian_restarts"] = runSolver(jacobianSolver, 50, 5000.0).toJson();
 #ifdef SIMOX_HAVE_IK_LM
