@@ -98,8 +98,11 @@ inline void applyUpdateStep(const JointGroup::UpdateStep& step, const model::Rob
     {
         out.linear().noalias() = P * step.rotation;
     }
-    out.translation().noalias() = P * step.translation;
-    out.translation() += parent.translation();
+    // DH-like frames have zero translation components: skip their columns (predictable branches).
+    out.translation() = parent.translation();
+    for (int k = 0; k < 3; ++k)
+        if (step.translation[k] != 0.0)
+            out.translation() += step.translation[k] * P.col(k);
     using Motion = JointGroup::UpdateStep::Motion;
     switch (step.motion)
     {
