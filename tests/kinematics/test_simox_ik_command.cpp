@@ -26,10 +26,11 @@ struct ToolRun
 
 ToolRun simoxIk(const std::string& arguments)
 {
-    const fs::path dir = fs::temp_directory_path() / ("simox-ik-command-" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("simox-ik-command-" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    const std::string command = std::string(SIMOX_TOOL) + " ik " + arguments + " > " + (dir / "out.txt").string() +
-                                " 2> " + (dir / "err.txt").string();
+    const std::string command = std::string(SIMOX_TOOL) + " ik " + arguments + " > " +
+                                (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string();
     const int raw = std::system(command.c_str());
     std::ifstream in(dir / "out.txt");
     std::stringstream text;
@@ -42,8 +43,8 @@ std::string targetArgument(const Pose& pose)
     const Eigen::Quaterniond q(pose.linear());
     std::ostringstream out;
     out.precision(17);
-    out << pose.translation().x() << ' ' << pose.translation().y() << ' ' << pose.translation().z() << ' ' << q.w()
-        << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
+    out << pose.translation().x() << ' ' << pose.translation().y() << ' ' << pose.translation().z()
+        << ' ' << q.w() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
     return out.str();
 }
 
@@ -62,8 +63,8 @@ TEST(SimoxIkCommand, SolutionsReachTheTargetByFk)
     const Pose target = data.globalPose(set->tcp);
     for (const std::string solver : {"lm", "jacobian"})
     {
-        const ToolRun run = simoxIk(file + " --rns Arm --target " + targetArgument(target) + " --solver " + solver +
-                                    " --seed 5 --json");
+        const ToolRun run = simoxIk(file + " --rns Arm --target " + targetArgument(target) +
+                                    " --solver " + solver + " --seed 5 --json");
         ASSERT_EQ(run.status, 0) << solver << ": " << run.out;
         const json j = json::parse(run.out);
         for (const char* key : {"success", "q", "pos_error_mm", "rot_error_rad", "time_us"})
@@ -86,7 +87,8 @@ TEST(SimoxIkCommand, SolutionsReachTheTargetByFk)
     // 5 m away: out of the Panda's reach (about 0.9 m).
     Pose far = target;
     far.translation().x() += 5000.0;
-    const ToolRun run = simoxIk(file + " --rns Arm --target " + targetArgument(far) + " --solver lm --restarts 2 --json");
+    const ToolRun run = simoxIk(file + " --rns Arm --target " + targetArgument(far) +
+                                " --solver lm --restarts 2 --json");
     EXPECT_EQ(run.status, 1) << run.out;
     const json j = json::parse(run.out);
     EXPECT_FALSE(j.at("success").get<bool>());

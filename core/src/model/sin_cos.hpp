@@ -23,7 +23,8 @@ inline void sinCos(double x, double& s, double& c)
     constexpr double kHi = 0x1.921fb54400000p+0;
     constexpr double kMid = 0x1.0b4611a600000p-34;
     constexpr double kLo = 2.0222662487959506e-21;
-    // Round to nearest by the 1.5 * 2^52 trick (std::nearbyint is a library call on baseline x86-64).
+    // Round to nearest by the 1.5 * 2^52 trick (std::nearbyint is a library call on baseline
+    // x86-64).
     constexpr double kRound = 0x1.8p52;
     const double k = (x * kTwoOverPi + kRound) - kRound;
     const double r = ((x - k * kHi) - k * kMid) - k * kLo;
@@ -34,17 +35,17 @@ inline void sinCos(double x, double& s, double& c)
                 (-1.0 / 6 +
                  r2 * (1.0 / 120 +
                        r2 * (-1.0 / 5040 +
-                             r2 * (1.0 / 362880 +
-                                   r2 * (-1.0 / 39916800 +
-                                         r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000.0)))))));
+                             r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 +
+                                                        r2 * (1.0 / 6227020800 +
+                                                              r2 * (-1.0 / 1307674368000.0)))))));
     const double cr =
-        1.0 + r2 * (-0.5 +
-                    r2 * (1.0 / 24 +
-                          r2 * (-1.0 / 720 +
-                                r2 * (1.0 / 40320 +
-                                      r2 * (-1.0 / 3628800 +
-                                            r2 * (1.0 / 479001600 +
-                                                  r2 * (-1.0 / 87178291200.0 + r2 * (1.0 / 20922789888000.0))))))));
+        1.0 + r2 * (-0.5 + r2 * (1.0 / 24 +
+                                 r2 * (-1.0 / 720 +
+                                       r2 * (1.0 / 40320 +
+                                             r2 * (-1.0 / 3628800 +
+                                                   r2 * (1.0 / 479001600 +
+                                                         r2 * (-1.0 / 87178291200.0 +
+                                                               r2 * (1.0 / 20922789888000.0))))))));
     // Quadrant without branches (random angles would mispredict them).
     const long quadrant = static_cast<long>(k);
     const bool odd = (quadrant & 1) != 0;

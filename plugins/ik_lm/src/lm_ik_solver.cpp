@@ -32,11 +32,11 @@ template <int MaxDof> struct Workspace
     using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxDof, MaxDof>;
     using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxDof, 1>;
     explicit Workspace(Eigen::Index n)
-        : J(6, n), Jw(6, n), A(n, n), M(n, n), unfactored(n, n), g(n), rhs(n), dq(n), step(n), q(n), candidate(n), best(n), ldlt(n),
-          frozen(static_cast<std::size_t>(n), 0)
+        : J(6, n), Jw(6, n), A(n, n), M(n, n), unfactored(n, n), g(n), rhs(n), dq(n), step(n), q(n),
+          candidate(n), best(n), ldlt(n), frozen(static_cast<std::size_t>(n), 0)
     {
     }
-    Eigen::MatrixXd J; ///< IkChain's Jacobian type
+    Eigen::MatrixXd J;                                         ///< IkChain's Jacobian type
     Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, MaxDof> Jw; ///< weighted copy
     Matrix A, M, unfactored;
     Vector g, rhs, dq, step;
@@ -124,7 +124,8 @@ template <int MaxDof> IkResult solveLm(const LmIkSolver& solver, const IkProblem
     // The bounded damped step: solve (A + lambda I) dq = g; a joint sitting at a limit that dq
     // pushes further out is frozen (its row and column removed) and the rest solved again, so
     // the other joints compensate instead of the whole step being bent by clamping.
-    const auto boundedStep = [&](double lambda) {
+    const auto boundedStep = [&](double lambda)
+    {
         std::fill(w.frozen.begin(), w.frozen.end(), 0);
         for (Eigen::Index pass = 0; pass <= n; ++pass)
         {
@@ -166,7 +167,8 @@ template <int MaxDof> IkResult solveLm(const LmIkSolver& solver, const IkProblem
         }
         // Joints not at a limit may still cross one: the step stops there.
         for (Eigen::Index i = 0; i < n; ++i)
-            w.step[i] = chain.wraps(i) ? w.dq[i] : std::clamp(w.q[i] + w.dq[i], lo[i], hi[i]) - w.q[i];
+            w.step[i] =
+                chain.wraps(i) ? w.dq[i] : std::clamp(w.q[i] + w.dq[i], lo[i], hi[i]) - w.q[i];
     };
 
     while (iterations < problem.maxIterations)
@@ -176,7 +178,8 @@ template <int MaxDof> IkResult solveLm(const LmIkSolver& solver, const IkProblem
         w.q = result.attempts == 1 ? chain.seed() : chain.randomConfiguration(random);
         chain.clampToLimits(w.q);
         chain.setQ(w.q);
-        kinematics::Vector6d e = weights.cwiseProduct(kinematics::poseError(chain.pose(), problem.target));
+        kinematics::Vector6d e =
+            weights.cwiseProduct(kinematics::poseError(chain.pose(), problem.target));
         double cost = 0.5 * e.squaredNorm();
         double lambda = -1.0; // set from J^T J at the first Jacobian
         double nu = 2.0;
