@@ -3,10 +3,13 @@
 #include <VirtualRobot/VirtualRobotException.h>
 #include <algorithm>
 #include <dlfcn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <simox/plugin/config.hpp>
 #include <simox/plugin/guarded_call.hpp>
+#include <simox/plugin/library_pinning.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_registry.hpp>
 #include <stdexcept>
@@ -230,6 +233,35 @@ TEST(PluginLifetime, AnExceptionFromAPluginOutlivesTheLibrary)
     }
     // Destroying `caught` here runs the exception's destructor: the plugin's copy would be unmapped.
     caught = nullptr;
+}
+
+TEST(PluginLifetime, APinnedLibraryStaysLoadedAfterItsLastObject)
+{
+    // In a child process: pinning lasts until the process ends and must not leak into the
+    // other tests when the whole program runs in one process.
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0)
+    {
+        const std::string file = fixture("greeter_hello_again.so");
+        {
+            PluginRegistry registry;
+            if (!registry.loadLibrary(file).loaded())
+                ::_exit(10);
+            std::shared_ptr<Greeter> greeter = registry.create<Greeter>("hello");
+            // The object's vtable lies in the plugin's library.
+            if (!simox::plugin::keepLibraryLoaded(*reinterpret_cast<void* const*>(greeter.get())))
+                ::_exit(11);
+        }
+        if (!isLoaded(file))
+            ::_exit(12);
+        const int stackVariable = 0;
+        ::_exit(simox::plugin::keepLibraryLoaded(&stackVariable) ? 13 : 0); // not in any library
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "10: not loaded, 11: pin refused, 12: unloaded anyway, 13: pinned a stack address";
 }
 
 TEST(PluginLifetime, RefusedLibrariesAreUnloaded)

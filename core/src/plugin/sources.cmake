@@ -6,7 +6,8 @@ target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/plugin_registry.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plugin_discovery.cpp
   ${CMAKE_CURRENT_LIST_DIR}/builtin_plugins.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/config.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/config.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/library_pinning.cpp)
 target_link_libraries(simox-core PUBLIC Boost::headers PRIVATE Boost::filesystem tomlplusplus::tomlplusplus)
 target_compile_definitions(simox-core PRIVATE SIMOX_BUILD_LIBRARY_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 # Consumers of the installed package need C++17 for the public headers.

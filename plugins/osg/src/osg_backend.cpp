@@ -3,6 +3,7 @@
 #include <VirtualRobot/VirtualRobotException.h>
 #include <simox/plugins/osg/osg_backend.hpp>
 #include <simox/plugins/osg/osg_scene_graph.hpp>
+#include <simox/plugin/library_pinning.hpp>
 
 #include <osg/Image>
 #include <osgViewer/Viewer>
@@ -59,7 +60,13 @@ visualization::Image downsample(const visualization::Image& large, int factor)
 
 } // namespace
 
-OsgBackend::OsgBackend() = default;
+OsgBackend::OsgBackend()
+{
+    // OSG's registries and the GL driver keep exit handlers and static state: once a backend
+    // exists this library (and with it OSG and EGL) stays loaded until the process ends.
+    static const char anchorInThisLibrary = 0;
+    simox::plugin::keepLibraryLoaded(&anchorInThisLibrary);
+}
 OsgBackend::~OsgBackend()
 {
     std::lock_guard<std::mutex> lock(glMutex());
