@@ -38,12 +38,24 @@ Camera frameBox(const Eigen::AlignedBox3d& box, double aspect, const Eigen::Vect
         center = box.center();
         radius = std::max(0.5 * box.diagonal().norm(), 1.0);
     }
-    const double halfVertical = 0.5 * verticalFieldOfViewDegrees * M_PI / 180.0;
-    const double halfHorizontal = std::atan(std::tan(halfVertical) * std::max(aspect, 1e-3));
-    // The bounding sphere fits inside the narrower of the two half-angles, with a small margin.
-    const double distance = 1.05 * radius / std::sin(std::min(halfVertical, halfHorizontal));
-    const Eigen::Vector3d dir = direction.norm() > 1e-9 ? direction.normalized() : Eigen::Vector3d(1, -0.8, 0.6).normalized();
-    Camera camera = lookAt(center + distance * dir, center, Eigen::Vector3d::UnitZ());
+    const double tanVertical = std::tan(0.5 * verticalFieldOfViewDegrees * M_PI / 180.0);
+    const double tanHorizontal = tanVertical * std::max(aspect, 1e-3);
+    const Eigen::Vector3d dir =
+        direction.norm() > 1e-9 ? direction.normalized() : Eigen::Vector3d(1, -0.8, 0.6).normalized();
+    // Orientation first (camera at unit distance), then the nearest distance at which every box
+    // corner projects inside the image: tighter than fitting the bounding sphere.
+    Camera camera = lookAt(center + dir, center, Eigen::Vector3d::UnitZ());
+    double distance = 0.0;
+    for (int corner = 0; corner < 8 && !box.isEmpty(); ++corner)
+    {
+        const Eigen::Vector3d offset =
+            camera.pose.linear().transpose() * (box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)) - center);
+        // The corner's depth is distance + offset.z(); it must see |x| / depth <= tan(half angle).
+        distance = std::max({distance, std::abs(offset.x()) / tanHorizontal - offset.z(),
+                             std::abs(offset.y()) / tanVertical - offset.z(), 0.1 * radius - offset.z()});
+    }
+    distance = std::max(distance * 1.05, box.isEmpty() ? 2.0 * radius : radius * 0.5);
+    camera.pose.translation() = center + distance * dir;
     camera.verticalFieldOfViewDegrees = verticalFieldOfViewDegrees;
     camera.nearPlane = std::max(1.0, distance - 2.0 * radius);
     camera.farPlane = distance + 2.0 * radius;
