@@ -1,60 +1,10 @@
 #include "viewer_options.hpp"
 
-#include <cmath>
-#include <cstdlib>
+#include "option_values.hpp"
+
 
 namespace simox::viewer
 {
-
-namespace
-{
-
-int parseSize(const std::string& flag, const std::string& text)
-{
-    char* end = nullptr;
-    const long value = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || value < 16 || value > 8192)
-        throw UsageError(flag + " expects a whole number of pixels in [16, 8192], got '" + text +
-                         "'");
-    return static_cast<int>(value);
-}
-
-std::pair<std::string, float> parseJointValue(const std::string& text)
-{
-    const std::size_t equals = text.find('=');
-    if (equals == std::string::npos || equals == 0 || equals + 1 == text.size())
-        throw UsageError("--set expects NODE=VALUE, got '" + text + "'");
-    const std::string valueText = text.substr(equals + 1);
-    char* end = nullptr;
-    const float value = std::strtof(valueText.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(value))
-        throw UsageError("--set " + text + ": expected a finite number after '=', got '" +
-                         valueText + "'");
-    return {text.substr(0, equals), value};
-}
-
-double parseCoordinate(const std::string& text)
-{
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(value))
-        throw UsageError("--camera expects six numbers (eye x y z, center x y z in mm), got '" +
-                         text + "'");
-    return value;
-}
-
-VirtualRobot::SceneObject::VisualizationType parseMode(const std::string& text)
-{
-    if (text == "full")
-        return VirtualRobot::SceneObject::Full;
-    if (text == "collision")
-        return VirtualRobot::SceneObject::Collision;
-    if (text == "collisiondata")
-        return VirtualRobot::SceneObject::CollisionData;
-    throw UsageError("--mode expects full, collision or collisiondata, got '" + text + "'");
-}
-
-} // namespace
 
 ViewerOptions parseViewerOptions(const std::vector<std::string>& arguments)
 {
@@ -73,13 +23,16 @@ ViewerOptions parseViewerOptions(const std::vector<std::string>& arguments)
         else if (argument == "--screenshot")
             options.screenshot = value();
         else if (argument == "--width")
-            options.width = parseSize(argument, value());
+            options.width = tool::parsePixelSize(argument, value(), 16, 8192);
         else if (argument == "--height")
-            options.height = parseSize(argument, value());
+            options.height = tool::parsePixelSize(argument, value(), 16, 8192);
         else if (argument == "--set")
-            options.jointValues.push_back(parseJointValue(value()));
+        {
+            const auto [node, jointValue] = tool::parseJointAssignment(value());
+            options.jointValues.emplace_back(node, static_cast<float>(jointValue));
+        }
         else if (argument == "--mode")
-            options.settings.drawing.mode = parseMode(value());
+            options.settings.drawing.mode = tool::parseVisualizationMode(value());
         else if (argument == "--frames")
             options.settings.drawing.allFrames = true;
         else if (argument == "--grasps")
@@ -93,9 +46,9 @@ ViewerOptions parseViewerOptions(const std::vector<std::string>& arguments)
         {
             Eigen::Vector3d eye, center;
             for (int k = 0; k < 3; ++k)
-                eye[k] = parseCoordinate(value());
+                eye[k] = tool::parseFiniteNumber("--camera", value());
             for (int k = 0; k < 3; ++k)
-                center[k] = parseCoordinate(value());
+                center[k] = tool::parseFiniteNumber("--camera", value());
             if ((eye - center).norm() < 1e-6)
                 throw UsageError("--camera: the eye and the center must differ");
             options.camera = std::make_pair(eye, center);
@@ -125,7 +78,7 @@ std::string viewerUsage()
            "  --set NODE=VALUE      set a joint before showing (radians, mm); repeatable\n"
            "  --camera EX EY EZ CX CY CZ  look from eye at center (mm, z up) instead of framing "
            "everything\n"
-           "  --mode MODE           full (default), collision or collisiondata\n"
+           "  --mode MODE           full (default), collision or colldata\n"
            "  --frames              draw a coordinate frame at every robot node\n"
            "  --grasps              draw the TCP frames of all grasp sets of the objects\n"
            "  --hand                as --grasps, and the end effector at each grasp\n"

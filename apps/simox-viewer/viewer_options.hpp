@@ -1,6 +1,7 @@
 #pragma once
 // The viewer's command line.
 
+#include "command_line.hpp"
 #include "view_settings.hpp"
 
 #include <Eigen/Core>
@@ -14,12 +15,9 @@
 namespace simox::viewer
 {
 
-/// A mistake on the command line: main() prints it with the usage and exits with status 2.
-class UsageError : public std::runtime_error
-{
-  public:
-    using std::runtime_error::runtime_error;
-};
+/// A mistake on the command line (the simox tool's type): main() prints it with the usage and
+/// exits with status 2.
+using UsageError = tool::UsageError;
 
 struct ViewerOptions
 {

@@ -2,6 +2,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "model_files.hpp"
+#include "option_values.hpp"
 
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/XML/RobotIO.h>
@@ -27,19 +28,6 @@ roll/pitch/yaw in rad as a table, or with --json {"nodes": [{"name", "joint_valu
 [16 numbers, row-major 4x4, mm]}]}.
 )";
 
-std::pair<std::string, double> parseAssignment(const std::string& text)
-{
-    const std::size_t eq = text.rfind('=');
-    if (eq == std::string::npos || eq == 0)
-        throw UsageError("--set expects NODE=VALUE, got '" + text + "'");
-    const std::string number = text.substr(eq + 1);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
-    if (ec != std::errc() || end != number.data() + number.size() || !std::isfinite(value))
-        throw UsageError("--set " + text + ": '" + number + "' is not a finite number");
-    return {text.substr(0, eq), value};
-}
-
 } // namespace
 
 int runFk(int argc, char** argv)
@@ -60,10 +48,10 @@ int runFk(int argc, char** argv)
         {
             if (i + 1 >= options.rest.size())
                 throw UsageError("--set needs NODE=VALUE");
-            assignments.push_back(parseAssignment(options.rest[++i]));
+            assignments.push_back(parseJointAssignment(options.rest[++i]));
         }
         else if (a.rfind("--set=", 0) == 0)
-            assignments.push_back(parseAssignment(a.substr(6)));
+            assignments.push_back(parseJointAssignment(a.substr(6)));
         else if (a.rfind("--", 0) == 0)
             throw UsageError("fk: unknown option '" + a + "'");
         else if (file.empty())

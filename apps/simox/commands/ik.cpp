@@ -2,6 +2,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "model_files.hpp"
+#include "option_values.hpp"
 
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/XML/RobotIO.h>
@@ -37,15 +38,6 @@ With --json: {"success", "q" (node-set order), "pos_error_mm", "rot_error_rad", 
 "solver", "iterations", "attempts"}.
 )";
 
-double parseNumber(const std::string& text, const std::string& option)
-{
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-        throw UsageError(option + ": '" + text + "' is not a finite number");
-    return value;
-}
-
 } // namespace
 
 int runIk(int argc, char** argv)
@@ -76,17 +68,17 @@ int runIk(int argc, char** argv)
         else if (a == "--solver")
             solverName = value(i, a);
         else if (a == "--seed")
-            seed = static_cast<long>(parseNumber(value(i, a), a));
+            seed = static_cast<long>(parseFiniteNumber(a, value(i, a)));
         else if (a == "--restarts")
-            restarts = static_cast<int>(parseNumber(value(i, a), a));
+            restarts = static_cast<int>(parseFiniteNumber(a, value(i, a)));
         else if (a == "--pos-tol")
-            posTol = parseNumber(value(i, a), a);
+            posTol = parseFiniteNumber(a, value(i, a));
         else if (a == "--rot-tol")
-            rotTol = parseNumber(value(i, a), a);
+            rotTol = parseFiniteNumber(a, value(i, a));
         else if (a == "--target")
         {
             for (int k = 0; k < 7; ++k)
-                target.push_back(parseNumber(value(i, a), "--target"));
+                target.push_back(parseFiniteNumber("--target", value(i, a)));
         }
         else if (a.rfind("--", 0) == 0)
             throw UsageError("ik: unknown option '" + a + "'");

@@ -3,6 +3,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "model_files.hpp"
+#include "option_values.hpp"
 
 #include <VirtualRobot/ManipulationObject.h>
 #include <VirtualRobot/Obstacle.h>
@@ -42,48 +43,6 @@ mm, z up; default: the camera that frames everything from the front right. --wid
 pixels (default 800 x 600). --frames: a frame at every robot node. --backend: a visualization
 plugin (default: the config's [visualization] backend, else osg).
 )";
-
-std::pair<std::string, double> parseAssignment(const std::string& text)
-{
-    const std::size_t eq = text.rfind('=');
-    if (eq == std::string::npos || eq == 0)
-        throw UsageError("render: --set expects NODE=VALUE, got '" + text + "'");
-    const std::string number = text.substr(eq + 1);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
-    if (ec != std::errc() || end != number.data() + number.size() || !std::isfinite(value))
-        throw UsageError("render: --set " + text + ": '" + number + "' is not a finite number");
-    return {text.substr(0, eq), value};
-}
-
-double parseNumber(const std::string& option, const std::string& text)
-{
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-        throw UsageError("render: " + option + ": '" + text + "' is not a finite number");
-    return value;
-}
-
-int parseSize(const std::string& option, const std::string& text)
-{
-    int value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || value < 1 || value > 16384)
-        throw UsageError("render: " + option + ": '" + text + "' is not a size in pixels (1..16384)");
-    return value;
-}
-
-VirtualRobot::SceneObject::VisualizationType parseMode(const std::string& text)
-{
-    if (text == "full")
-        return VirtualRobot::SceneObject::Full;
-    if (text == "collision")
-        return VirtualRobot::SceneObject::Collision;
-    if (text == "colldata")
-        return VirtualRobot::SceneObject::CollisionData;
-    throw UsageError("render: --mode must be full, collision or colldata, not '" + text + "'");
-}
 
 /// Sets `node` = `value` on the first of `robots` that has a joint of that name.
 void applyAssignment(const std::vector<VirtualRobot::RobotPtr>& robots, const std::string& node, double value)
@@ -131,17 +90,17 @@ int runRender(int argc, char** argv)
             return rest[++i];
         };
         if (a == "--set")
-            assignments.push_back(parseAssignment(value("NODE=VALUE")));
+            assignments.push_back(parseJointAssignment(value("NODE=VALUE")));
         else if (a.rfind("--set=", 0) == 0)
-            assignments.push_back(parseAssignment(a.substr(6)));
+            assignments.push_back(parseJointAssignment(a.substr(6)));
         else if (a == "--mode")
-            drawOptions.mode = parseMode(value("full, collision or colldata"));
+            drawOptions.mode = parseVisualizationMode(value("full, collision or colldata"));
         else if (a == "--backend")
             backendName = value("a plugin name");
         else if (a == "--width")
-            renderOptions.width = parseSize(a, value("a number of pixels"));
+            renderOptions.width = parsePixelSize(a, value("a number of pixels"));
         else if (a == "--height")
-            renderOptions.height = parseSize(a, value("a number of pixels"));
+            renderOptions.height = parsePixelSize(a, value("a number of pixels"));
         else if (a == "--frames")
             drawOptions.allFrames = true;
         else if (a == "-o" || a == "--output")
@@ -152,7 +111,7 @@ int runRender(int argc, char** argv)
             {
                 if (i + 1 >= rest.size())
                     throw UsageError("render: --camera needs 6 numbers (EX EY EZ CX CY CZ)");
-                camera.push_back(parseNumber(a, rest[++i]));
+                camera.push_back(parseFiniteNumber(a, rest[++i]));
             }
         }
         else if (a.rfind("-", 0) == 0)
