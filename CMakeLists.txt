@@ -26,6 +26,9 @@ option(SIMOX_BUILD_APPS "Build the simox command line tool" ON)
 if(SIMOX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Known third-party findings, suppressed by hooks compiled into each executable.
+  set(SIMOX_SANITIZER_DEFAULTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizers/sanitizer_defaults.cpp)
+  add_compile_definitions(SIMOX_ASAN_SUPPRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizers/asan.supp")
 endif()
 
 # Where the build tree collects runtime-loadable plugins, and where an install puts them.

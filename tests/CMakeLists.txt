@@ -6,7 +6,7 @@ include(GoogleTest)
 # simox_add_test(NAME SOURCES ... [LIBS ...]): one GoogleTest executable, its tests discovered by CTest.
 function(simox_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+  add_executable(${name} ${ARG_SOURCES} ${SIMOX_SANITIZER_DEFAULTS})
   target_link_libraries(${name} PRIVATE Simox::core GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE

@@ -29,7 +29,7 @@ target_include_directories(simox-viewer-ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${
 target_link_libraries(simox-viewer-ui PUBLIC Simox::core Simox::osg-qt Simox::visualization-osg)
 simox_project_target(simox-viewer-ui)
 
-add_executable(simox-viewer main.cpp)
+add_executable(simox-viewer main.cpp ${SIMOX_SANITIZER_DEFAULTS})
 target_link_libraries(simox-viewer PRIVATE simox-viewer-ui)
 # bin/ -> lib/ and lib/simox/plugins (the osg plugin is linked directly).
 set_target_properties(simox-viewer PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../${CMAKE_INSTALL_LIBDIR}/simox/plugins")

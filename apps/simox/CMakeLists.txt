@@ -1,7 +1,7 @@
 # The `simox` command line tool: one file per command in commands/, listed in main.cpp's table.
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB SIMOX_TOOL_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(simox main.cpp command_line.cpp option_values.cpp ${SIMOX_TOOL_COMMANDS})
+add_executable(simox main.cpp command_line.cpp option_values.cpp ${SIMOX_TOOL_COMMANDS} ${SIMOX_SANITIZER_DEFAULTS})
 target_include_directories(simox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The demo's default scene; an installed tool is pointed at its data with --scene.
 target_compile_definitions(simox PRIVATE SIMOX_TOOL_PROJECT_DATA_DIR="${SIMOX_PROJECT_DATA_DIR}")
