@@ -1,6 +1,7 @@
 // `simox info`, `simox fk` and `simox demo`: JSON keys, values against hand-computed ones,
 // and errors as `FILE:LINE: message` with exit status 2.
 #include "shared_data.hpp"
+#include "tool_run.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -8,29 +9,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace
 {
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-struct ToolRun
-{
-    int status;
-    std::string out;
-    std::string err;
-};
-
-std::string slurp(const fs::path& file)
-{
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using simox::test::ToolRun;
+using simox::test::readWholeFile;
 
 fs::path scratch()
 {
@@ -41,11 +27,7 @@ fs::path scratch()
 
 ToolRun simox(const std::string& arguments)
 {
-    const fs::path dir = scratch();
-    const std::string command = std::string(SIMOX_TOOL) + " " + arguments + " > " + (dir / "out.txt").string() +
-                                " 2> " + (dir / "err.txt").string();
-    const int raw = std::system(command.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "out.txt"), slurp(dir / "err.txt")};
+    return simox::test::runCommand(std::string(SIMOX_TOOL) + " " + arguments, scratch());
 }
 
 std::string demoArm() { return (simox::test::projectDataDir() / "robots/demo_arm/demo_arm.xml").string(); }
@@ -59,7 +41,7 @@ TEST(SimoxInfo, RobotJsonHasTheAgreedKeys)
     EXPECT_EQ(j.at("type"), "DemoArm");
     EXPECT_EQ(j.at("name"), "DemoArm");
     // Counts from tests/data/demo_expected.json (derived by hand from the files).
-    const json expected = json::parse(slurp(simox::test::testDataDir() / "demo_expected.json"))
+    const json expected = json::parse(readWholeFile(simox::test::testDataDir() / "demo_expected.json"))
                               .at("structure")
                               .at("data/robots/demo_arm/demo_arm.xml");
     EXPECT_EQ(j.at("nodes"), expected.at("nodes"));

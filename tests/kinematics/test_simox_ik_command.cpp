@@ -2,13 +2,14 @@
 // confirms, for the lm plugin and the built-in jacobian solver, and exit status 1 when the target
 // is out of reach.
 #include "kinematics_test_support.hpp"
+#include "tool_run.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <sstream>
+
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace simox::test
@@ -18,24 +19,11 @@ namespace
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct ToolRun
-{
-    int status;
-    std::string out;
-};
-
 ToolRun simoxIk(const std::string& arguments)
 {
-    const fs::path dir =
-        fs::temp_directory_path() / ("simox-ik-command-" + std::to_string(::getpid()));
+    const fs::path dir = fs::temp_directory_path() / ("simox-ik-command-" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    const std::string command = std::string(SIMOX_TOOL) + " ik " + arguments + " > " +
-                                (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string();
-    const int raw = std::system(command.c_str());
-    std::ifstream in(dir / "out.txt");
-    std::stringstream text;
-    text << in.rdbuf();
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+    return runCommand(std::string(SIMOX_TOOL) + " ik " + arguments, dir);
 }
 
 std::string targetArgument(const Pose& pose)

@@ -1,6 +1,7 @@
 // `simox render` run as a user runs it: the PNG it writes, its size, and its errors.
 #include "shared_data.hpp"
 #include "temp_dir.hpp"
+#include "tool_run.hpp"
 
 #include <simox/visualization/image.hpp>
 
@@ -8,8 +9,6 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
-#include <sys/wait.h>
 
 #ifdef SIMOX_TOOL
 
@@ -17,28 +16,12 @@ namespace
 {
 namespace fs = std::filesystem;
 
-struct ToolRun
-{
-    int status;
-    std::string out;
-    std::string err;
-};
-
-std::string slurp(const fs::path& file)
-{
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-ToolRun runTool(const simox::test::TempDir& dir, const std::string& arguments, const std::string& environment = "")
+simox::test::ToolRun runTool(const simox::test::TempDir& dir, const std::string& arguments,
+                            const std::string& environment = "")
 {
     // No $DISPLAY: the osg backend must render without an X server.
-    const std::string command = "env -u DISPLAY " + environment + " " + std::string(SIMOX_TOOL) + " " + arguments + " > " +
-                                (dir.path / "out.txt").string() + " 2> " + (dir.path / "err.txt").string();
-    const int raw = std::system(command.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir.path / "out.txt"), slurp(dir.path / "err.txt")};
+    return simox::test::runCommand("env -u DISPLAY " + environment + " " + std::string(SIMOX_TOOL) + " " + arguments,
+                                   dir.path);
 }
 
 std::string projectFile(const std::string& relative) { return (simox::test::projectDataDir() / relative).string(); }
@@ -51,7 +34,7 @@ TEST(SimoxRender, WritesAPngOfTheRequestedSize)
 {
     const simox::test::TempDir dir;
     const fs::path png = dir.path / "arm.png";
-    const ToolRun run = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") +
+    const simox::test::ToolRun run = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") +
                                        " --set Joint2=0.5 --set Joint4=1.5708 --width 200 --height 150 --backend osg -o " + png.string());
     ASSERT_EQ(run.status, 0) << run.err;
     EXPECT_NE(run.out.find(png.string()), std::string::npos) << "prints where it wrote: " << run.out;
@@ -67,7 +50,7 @@ TEST(SimoxRender, DrawsTheDemoSceneWithAGivenCameraAndMode)
 {
     const simox::test::TempDir dir;
     const fs::path png = dir.path / "scene.png";
-    const ToolRun run = runTool(dir, "render " + projectFile("scenes/demo_scene.xml") +
+    const simox::test::ToolRun run = runTool(dir, "render " + projectFile("scenes/demo_scene.xml") +
                                        " --mode colldata --camera 2500 -2000 2000 0 0 800 --width 160 --height 120 -o " +
                                        png.string());
     ASSERT_EQ(run.status, 0) << run.err;
@@ -80,11 +63,11 @@ TEST(SimoxRender, BadSetValueFailsWithAMessageAndWritesNothing)
 {
     const simox::test::TempDir dir;
     const fs::path png = dir.path / "never.png";
-    const ToolRun bad = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") +
+    const simox::test::ToolRun bad = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") +
                                        " --set Joint2=abc -o " + png.string());
     EXPECT_NE(bad.status, 0);
     EXPECT_NE(bad.err.find("'abc' is not a finite number"), std::string::npos) << bad.err;
-    const ToolRun unknown = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") +
+    const simox::test::ToolRun unknown = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") +
                                            " --set NoSuchJoint=1 -o " + png.string());
     EXPECT_NE(unknown.status, 0);
     EXPECT_NE(unknown.err.find("NoSuchJoint"), std::string::npos) << unknown.err;
@@ -94,10 +77,10 @@ TEST(SimoxRender, BadSetValueFailsWithAMessageAndWritesNothing)
 TEST(SimoxRender, UnknownBackendAndMissingOutputAreErrors)
 {
     const simox::test::TempDir dir;
-    const ToolRun noOutput = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml"));
+    const simox::test::ToolRun noOutput = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml"));
     EXPECT_NE(noOutput.status, 0);
     EXPECT_NE(noOutput.err.find("-o"), std::string::npos) << noOutput.err;
-    const ToolRun noBackend = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") +
+    const simox::test::ToolRun noBackend = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") +
                                              " --backend no-such-renderer -o " + (dir.path / "x.png").string());
     EXPECT_NE(noBackend.status, 0);
     EXPECT_NE(noBackend.err.find("no-such-renderer"), std::string::npos) << noBackend.err;
@@ -109,7 +92,7 @@ TEST(SimoxRender, NoGlContextIsAClearErrorNotACrash)
     // render. The message lists what was tried; the exit status is 2, not a signal.
     const simox::test::TempDir dir;
     const fs::path png = dir.path / "never.png";
-    const ToolRun run = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") + " -o " + png.string(),
+    const simox::test::ToolRun run = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") + " -o " + png.string(),
                                 "__EGL_VENDOR_LIBRARY_FILENAMES=" + (dir.path / "no-vendor.json").string() +
                                     " SIMOX_OSG_CONTEXT=egl");
     EXPECT_EQ(run.status, 2) << run.err;
