@@ -10,7 +10,6 @@
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/Nodes/RobotNode.h>
 #include <VirtualRobot/Scene.h>
-#include <VirtualRobot/VirtualRobotException.h>
 #include <VirtualRobot/XML/ObjectIO.h>
 #include <VirtualRobot/XML/RobotIO.h>
 #include <VirtualRobot/XML/SceneIO.h>
@@ -180,20 +179,8 @@ int runRender(int argc, char** argv)
     std::shared_ptr<visualization::VisualizationBackend> backend =
         registry.create<visualization::VisualizationBackend>(backendName);
 
-    visualization::Image image;
-    try
-    {
-        image = backend->render(content, view, renderOptions);
-    }
-    catch (const VirtualRobot::VirtualRobotException& e)
-    {
-        // An exception thrown inside the plugin carries the plugin's copy of its (inline)
-        // destructor; the plugin is unloaded with `registry` before main() destroys the
-        // exception. Rethrow a copy made here, while the plugin is still loaded.
-        if (e.file().empty())
-            throw VirtualRobot::VirtualRobotException(e.message());
-        throw VirtualRobot::VirtualRobotException(e.file(), e.line(), e.message());
-    }
+    // render() (guardedCall) rethrows plugin errors as exceptions made here, so they outlive the plugin.
+    const visualization::Image image = backend->render(content, view, renderOptions);
     visualization::writePng(output, image);
     std::cout << "wrote " << std::filesystem::absolute(output).string() << " (" << image.width << "x" << image.height
               << ", " << backendName << ")\n";
