@@ -10,6 +10,9 @@
 
 #include "shared_data.hpp"
 
+#include <Inventor/SoPath.h>
+#include <Inventor/actions/SoSearchAction.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <memory>
@@ -78,6 +81,20 @@ inline double convexHullArea(std::vector<Eigen::Vector2d> points)
         twiceArea += a.x() * b.y() - b.x() * a.y();
     }
     return std::abs(twiceArea) / 2.0;
+}
+
+/// Every node of `type` below `root` (including nodes below switches).
+inline std::vector<SoNode*> findAll(SoNode* root, SoType type)
+{
+    SoSearchAction search;
+    search.setType(type);
+    search.setInterest(SoSearchAction::ALL);
+    search.setSearchingAll(TRUE);
+    search.apply(root);
+    std::vector<SoNode*> found;
+    for (int i = 0; i < search.getPaths().getLength(); ++i)
+        found.push_back(search.getPaths()[i]->getTail());
+    return found;
 }
 
 } // namespace simox::test

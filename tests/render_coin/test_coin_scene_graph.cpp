@@ -25,6 +25,7 @@
 #include <set>
 
 using namespace simox::visualization;
+using simox::test::findAll;
 namespace coin = simox::coin;
 
 namespace
@@ -47,19 +48,6 @@ class CoinGraph : public ::testing::Test
     }
     SoSeparator* root = nullptr;
 };
-
-std::vector<SoNode*> findAll(SoNode* root, SoType type)
-{
-    SoSearchAction search;
-    search.setType(type);
-    search.setInterest(SoSearchAction::ALL);
-    search.setSearchingAll(TRUE);
-    search.apply(root);
-    std::vector<SoNode*> found;
-    for (int i = 0; i < search.getPaths().getLength(); ++i)
-        found.push_back(search.getPaths()[i]->getTail());
-    return found;
-}
 
 /// The first node of `type` below child `item` of the root.
 template <class Node> Node* inItem(SoSeparator* root, int item)

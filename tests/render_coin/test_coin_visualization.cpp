@@ -24,22 +24,10 @@
 
 using namespace VirtualRobot;
 using namespace simox::visualization;
+using simox::test::findAll;
 
 namespace
 {
-
-std::vector<SoNode*> findAll(SoNode* root, SoType type)
-{
-    SoSearchAction search;
-    search.setType(type);
-    search.setInterest(SoSearchAction::ALL);
-    search.setSearchingAll(TRUE);
-    search.apply(root);
-    std::vector<SoNode*> found;
-    for (int i = 0; i < search.getPaths().getLength(); ++i)
-        found.push_back(search.getPaths()[i]->getTail());
-    return found;
-}
 
 int nodesWithGeometry(const Robot& robot, SceneObject::VisualizationType mode)
 {

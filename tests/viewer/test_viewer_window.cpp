@@ -41,6 +41,19 @@ std::string demoArm()
     return std::string(SIMOX_PROJECT_DATA_DIR) + "/robots/demo_arm/demo_arm.xml";
 }
 
+/// Opens the demo arm in a shown 200 x 300 view, waits (up to 10 s) for its GL context, frames it.
+void showDemoArm(MainWindow& window)
+{
+    window.openFile(demoArm());
+    window.setViewSize(200, 300);
+    window.show();
+    QElapsedTimer timer;
+    timer.start();
+    while (!window.view().context() && timer.elapsed() < 10000)
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    window.frameAll();
+}
+
 /// One display and one QApplication for the process (Qt allows one).
 class ViewerWindowTest : public ::testing::Test
 {
@@ -142,14 +155,7 @@ TEST_F(ViewerWindowTest, EndEffectorPreshapeAndClose)
 TEST_F(ViewerWindowTest, GrabbedViewShowsTheRobot)
 {
     MainWindow window;
-    window.openFile(demoArm());
-    window.setViewSize(200, 300);
-    window.show();
-    QElapsedTimer timer;
-    timer.start();
-    while (!window.view().context() && timer.elapsed() < 10000)
-        QApplication::processEvents(QEventLoop::AllEvents, 50);
-    window.frameAll();
+    showDemoArm(window);
     const simox::visualization::Image image = window.renderImage();
     ASSERT_EQ(image.width, 200);
     ASSERT_EQ(image.height, 300);
@@ -161,14 +167,7 @@ TEST_F(ViewerWindowTest, GrabbedViewShowsTheRobot)
 TEST_F(ViewerWindowTest, DraggingTheMouseTurnsTheView)
 {
     MainWindow window;
-    window.openFile(demoArm());
-    window.setViewSize(200, 300);
-    window.show();
-    QElapsedTimer timer;
-    timer.start();
-    while (!window.view().context() && timer.elapsed() < 10000)
-        QApplication::processEvents(QEventLoop::AllEvents, 50);
-    window.frameAll();
+    showDemoArm(window);
     const simox::visualization::Image before = window.renderImage();
 
     // A left-button drag across half the view: the trackball turns the arm out of the picture's
