@@ -1,0 +1,13 @@
+// The families the analytic solver knows, tried in this order (the first that matches is used).
+#include <simox/plugins/ik_analytic/closed_form_family.hpp>
+
+namespace simox::ik
+{
+
+std::vector<std::unique_ptr<ClosedFormFamily>> makeClosedFormFamilies()
+{
+    std::vector<std::unique_ptr<ClosedFormFamily>> families;
+    return families;
+}
+
+} // namespace simox::ik
