@@ -15,6 +15,9 @@
 #ifdef SIMOX_HAVE_IK_LM
 #include <simox/plugins/ik_lm/lm_ik_solver.hpp>
 #endif
+#ifdef SIMOX_HAVE_IK_ANALYTIC
+#include <simox/plugins/ik_analytic/analytic_ik_solver.hpp>
+#endif
 
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -26,6 +29,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -227,6 +231,32 @@ nlohmann::json facadeGenericIk(const std::shared_ptr<const simox::model::RobotMo
     return stats.toJson();
 }
 
+// The human-readable form of the results: one row per measurement, ours beside KDL's.
+void printTable(const nlohmann::json& out)
+{
+    auto number = [](const nlohmann::json& j, const char* key) {
+        return j.contains(key) && j[key].is_number() ? j[key].get<double>() : -1.0;
+    };
+    std::printf("%s, node set %s\n", out["robot"].get<std::string>().c_str(), out["rns"].get<std::string>().c_str());
+    std::printf("%-28s %12s %12s %8s\n", "", "simox", "KDL", "ratio");
+    for (const char* key : {"fk_ns_median", "jacobian_ns_median"})
+    {
+        const double ours = number(out, key), kdl = out.contains("kdl") ? number(out["kdl"], key) : -1.0;
+        std::printf("%-28s %9.0f ns %9.0f ns %8.2f\n", key, ours, kdl, kdl > 0 ? ours / kdl : 0.0);
+    }
+    std::printf("\n%-28s %10s %10s %10s %10s\n", "IK solver", "success", "mean us", "median us", "cpu mean");
+    auto ikRow = [&](const std::string& name, const nlohmann::json& s) {
+        std::printf("%-28s %9.2f%% %10.1f %10.1f %10.1f\n", name.c_str(), 100.0 * number(s, "success_rate"),
+                    number(s, "mean_us"), number(s, "median_us"), number(s, "cpu_mean_us"));
+    };
+    if (out.contains("ik"))
+        for (const auto& [name, s] : out["ik"].items())
+            ikRow(name, s);
+    if (out.contains("kdl") && out["kdl"].contains("ik"))
+        for (const auto& [name, s] : out["kdl"]["ik"].items())
+            ikRow("kdl " + name, s);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -234,7 +264,7 @@ int main(int argc, char** argv)
     std::string robotFile, rns = "Arm", queries, armarFile;
     bool json = false, kdlIk = true;
     std::size_t limit = 0, kdlLimit = 0, armarIkQueries = 0;
-    std::string ikSolvers = "jacobian,jacobian_restarts,lm,lm_restarts";
+    std::string ikSolvers = "jacobian,jacobian_restarts,lm,lm_restarts,analytic";
     for (int i = 1; i < argc; ++i)
     {
         const std::string a = argv[i];
@@ -381,7 +411,12 @@ int main(int argc, char** argv)
     if (wanted("lm_restarts"))
         out["ik"]["lm_restarts"] = runSolver(lmSolver, 100, 5000.0).toJson();
 #endif
-    out["ik_rules"] = "jacobian, lm: one attempt from the given seed, <= 500 iterations (the bench's rule); "
+#ifdef SIMOX_HAVE_IK_ANALYTIC
+    const simox::ik::AnalyticIkSolver analyticSolver;
+    if (wanted("analytic"))
+        out["ik"]["analytic"] = runSolver(analyticSolver, 0, 0.0).toJson();
+#endif
+    out["ik_rules"] = "jacobian, lm, analytic: one attempt from the given seed, <= 500 iterations (the bench's rule); "
                       "*_restarts: random restarts allowed (<= 500 iterations per attempt, 5 ms budget; lm counts "
                       "the thread's CPU time). mean/median_us: wall clock; cpu_*: thread CPU time";
 
@@ -489,6 +524,6 @@ int main(int argc, char** argv)
         std::cout << out.dump(2) << '\n';
         return 0;
     }
-    std::cout << out.dump(1) << '\n';
+    printTable(out);
     return 0;
 }
