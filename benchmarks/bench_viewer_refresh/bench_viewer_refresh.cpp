@@ -1,7 +1,8 @@
 // The viewer's cost per joint change, without GL: LoadedModel::draw (the DrawList at the new
 // joint values), osgviz::updateTransforms (what a slider move does to the OSG scene) and
 // osgviz::toSceneGraph (a full rebuild, what a mode or frame switch does). Median of N runs.
-// Usage: bench_viewer_refresh [--runs N] [FILE ...] (default: the demo arm and ArmarIII)
+// Usage: bench_viewer_refresh [--runs N] [--json] [FILE ...] (default: the demo arm and ArmarIII)
+// Prints a table, then the same figures as one JSON line (only the JSON with --json).
 
 #include "loaded_model.hpp"
 
@@ -34,7 +35,14 @@ template <typename F> double timeMs(F&& f)
         .count();
 }
 
-void measure(const std::string& file, int runs)
+struct Refresh
+{
+    std::string robot;
+    std::size_t meshes = 0, joints = 0;
+    double drawMs = 0.0, updateMs = 0.0, rebuildMs = 0.0;
+};
+
+Refresh measure(const std::string& file, int runs)
 {
     auto model = simox::viewer::LoadedModel::load(file);
     const VirtualRobot::RobotPtr robot = model->robots().at(0);
@@ -63,9 +71,8 @@ void measure(const std::string& file, int runs)
             std::fprintf(stderr, "updateTransforms refused the list (item counts differ)\n");
         rebuild.push_back(timeMs([&] { graph = simox::osgviz::toSceneGraph(list); }));
     }
-    std::printf("| %s | %zu | %zu | %.3f | %.3f | %.3f |\n",
-                std::filesystem::path(file).filename().c_str(), list.meshes.size(), joints.size(),
-                medianMs(draw), medianMs(update), medianMs(rebuild));
+    return {std::filesystem::path(file).filename().string(), list.meshes.size(), joints.size(), medianMs(draw),
+            medianMs(update), medianMs(rebuild)};
 }
 
 } // namespace
@@ -73,11 +80,14 @@ void measure(const std::string& file, int runs)
 int main(int argc, char** argv)
 {
     int runs = 50;
+    bool jsonOnly = false;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i)
     {
         if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc)
             runs = std::max(1, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--json") == 0)
+            jsonOnly = true;
         else
             files.emplace_back(argv[i]);
     }
@@ -89,9 +99,25 @@ int main(int argc, char** argv)
         if (std::filesystem::exists(armar))
             files.push_back(armar);
     }
-    std::printf("| robot | meshes | joints | draw ms | updateTransforms ms | toSceneGraph ms |\n");
-    std::printf("| --- | --- | --- | --- | --- | --- |\n");
+    std::vector<Refresh> results;
     for (const auto& file : files)
-        measure(file, runs);
+        results.push_back(measure(file, runs));
+    if (!jsonOnly)
+    {
+        std::printf("| robot | meshes | joints | draw ms | updateTransforms ms | toSceneGraph ms |\n");
+        std::printf("| --- | --- | --- | --- | --- | --- |\n");
+        for (const Refresh& r : results)
+            std::printf("| %s | %zu | %zu | %.3f | %.3f | %.3f |\n", r.robot.c_str(), r.meshes, r.joints, r.drawMs,
+                        r.updateMs, r.rebuildMs);
+    }
+    std::printf("{\"benchmark\": \"bench_viewer_refresh\", \"runs\": %d, \"results\": [", runs);
+    for (std::size_t i = 0; i < results.size(); ++i)
+    {
+        const Refresh& r = results[i];
+        std::printf("%s{\"robot\": \"%s\", \"meshes\": %zu, \"joints\": %zu, \"draw_ms_median\": %.4f, "
+                    "\"update_transforms_ms_median\": %.4f, \"to_scene_graph_ms_median\": %.4f}",
+                    i ? ", " : "", r.robot.c_str(), r.meshes, r.joints, r.drawMs, r.updateMs, r.rebuildMs);
+    }
+    std::printf("]}\n");
     return 0;
 }
