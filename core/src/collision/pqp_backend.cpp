@@ -343,6 +343,43 @@ DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relati
     return search;
 }
 
+/// Depth-first overlap traversal: calls `onHit(triangle of A, triangle of B in A's frame)` for
+/// each intersecting leaf pair until it returns false. A pair is tested when it is popped, so
+/// that siblings of the first colliding pair are never tested.
+template <class OnHit>
+void forEachIntersectingPair(const ObbTree& ta, const ObbTree& tb, const Relative& rel,
+                             OnHit&& onHit)
+{
+    PairStack stack;
+    stack.push({0, 0, 0.0});
+    while (!stack.empty())
+    {
+        const NodePair pair = stack.pop();
+        const ObbNode& na = ta.nodes[pair.a];
+        const ObbNode& nb = tb.nodes[pair.b];
+        if (!boxesOverlap(na, MovedNode(nb, rel.rotation, rel.translation)))
+            continue;
+        if (na.isLeaf() && nb.isLeaf())
+        {
+            const ObbTree::Triangle bInA = rel.apply(tb.triangles[nb.triangle]);
+            const ObbTree::Triangle& triangleA = ta.triangles[na.triangle];
+            if (trianglesIntersect(triangleA.data(), bInA.data()) && !onHit(triangleA, bInA))
+                return;
+            continue;
+        }
+        if (descendA(na, nb))
+        {
+            stack.push({na.firstChild + 1, pair.b, 0.0});
+            stack.push({na.firstChild, pair.b, 0.0});
+        }
+        else
+        {
+            stack.push({pair.a, nb.firstChild + 1, 0.0});
+            stack.push({pair.a, nb.firstChild, 0.0});
+        }
+    }
+}
+
 } // namespace
 
 std::shared_ptr<const CollisionModel> PqpBackend::doCreateModel(const geometry::TriMesh& mesh) const
@@ -381,40 +418,14 @@ CollisionResult PqpBackend::doCollide(const CollisionModel& a, const Eigen::Isom
 
     const std::size_t wanted = std::max<std::size_t>(request.maxContacts, 1);
     std::size_t found = 0;
-    // Depth first; a pair is tested when it is popped, so that siblings of the first
-    // colliding pair are never tested.
-    PairStack stack;
-    stack.push({0, 0, 0.0});
-    while (!stack.empty())
-    {
-        const NodePair pair = stack.pop();
-        const ObbNode& na = ta.nodes[pair.a];
-        const ObbNode& nb = tb.nodes[pair.b];
-        if (!boxesOverlap(na, MovedNode(nb, rel.rotation, rel.translation)))
-            continue;
-        if (na.isLeaf() && nb.isLeaf())
-        {
-            const ObbTree::Triangle bInA = rel.apply(tb.triangles[nb.triangle]);
-            if (!trianglesIntersect(ta.triangles[na.triangle].data(), bInA.data()))
-                continue;
-            result.collision = true;
-            if (request.computeContacts)
-                result.contacts.push_back(contactOf(ta.triangles[na.triangle], bInA, poseA));
-            if (++found >= wanted)
-                break;
-            continue;
-        }
-        if (descendA(na, nb))
-        {
-            stack.push({na.firstChild + 1, pair.b, 0.0});
-            stack.push({na.firstChild, pair.b, 0.0});
-        }
-        else
-        {
-            stack.push({pair.a, nb.firstChild + 1, 0.0});
-            stack.push({pair.a, nb.firstChild, 0.0});
-        }
-    }
+    forEachIntersectingPair(ta, tb, rel,
+                            [&](const ObbTree::Triangle& triangleA, const ObbTree::Triangle& bInA)
+                            {
+                                result.collision = true;
+                                if (request.computeContacts)
+                                    result.contacts.push_back(contactOf(triangleA, bInA, poseA));
+                                return ++found < wanted;
+                            });
     return result;
 }
 
@@ -430,7 +441,29 @@ DistanceResult PqpBackend::doDistance(const CollisionModel& a, const Eigen::Isom
     const Relative rel(poseA, poseB);
     const double cutoff = std::isnan(request.upperBound) ? std::numeric_limits<double>::infinity()
                                                          : request.upperBound;
-    const DistanceSearch search = searchDistance(ta, tb, rel, 0.0, cutoff);
+    // Overlapping meshes are at distance 0. The overlap traversal (separating axis tests) finds
+    // a common point far sooner than the distance search, whose bounds are all 0 around the
+    // overlap; on separated meshes it stops near the roots. A pair the overlap test calls
+    // touching may still be a rounding error apart: the closest such pair caps the search.
+    DistanceSearch touching;
+    forEachIntersectingPair(ta, tb, rel,
+                            [&](const ObbTree::Triangle& triangleA, const ObbTree::Triangle& bInA)
+                            {
+                                Eigen::Vector3d onA, onB;
+                                const double d =
+                                    triangleDistance(triangleA.data(), bInA.data(), onA, onB);
+                                if (d < touching.best)
+                                    touching = {d, onA, onB};
+                                return d > 0.0;
+                            });
+    DistanceSearch search = touching;
+    if (touching.best > 0.0)
+    {
+        const DistanceSearch searched =
+            searchDistance(ta, tb, rel, 0.0, std::min(cutoff, touching.best));
+        if (searched.best <= touching.best)
+            search = searched;
+    }
     result.distance = search.best;
     result.pointOnA = poseA * search.onA;
     result.pointOnB = poseA * search.onB;
