@@ -147,10 +147,36 @@ struct SolutionsAtQ7
     int count = 0;
 };
 
-void solveSixForQ7(const PandaGeometry& g, const Pose& target, double q7, const Eigen::VectorXd& seed,
-                   SolutionsAtQ7& out)
+/// How far `angle` lies outside joint i's limits (rad) after its best 2 pi shift; 0 exactly
+/// when ScrewChain::fitIntoLimits accepts it.
+double jointViolation(const ScrewChain& chain, Eigen::Index i, double angle)
+{
+    const double lo = chain.lowerLimits[i], hi = chain.upperLimits[i];
+    const double kMin = std::ceil((lo - kLimitTolerance - angle) / kTurn);
+    const double kMax = std::floor((hi + kLimitTolerance - angle) / kTurn);
+    if (kMin <= kMax)
+        return 0.0;
+    return std::min(lo - (angle + kMax * kTurn), angle + kMin * kTurn - hi);
+}
+
+/// Subproblem 1 without its exactness check, for rotations known to exist: the angle about k
+/// that takes p to q.
+double angleOnto(const Eigen::Vector3d& k, const Eigen::Vector3d& p, const Eigen::Vector3d& q)
+{
+    return std::atan2(k.cross(p).dot(q), (p - k * k.dot(p)).dot(q));
+}
+
+/// Fills `out` with the solutions for q7 and returns the smallest limit violation (rad, summed
+/// over the joints) among the exact ones, infinity when none is exact. With a finite `bound`
+/// the branches that already exceed it (they cannot beat the best q7 so far) and the inexact
+/// ones are dropped as soon as they show it.
+double solveSixForQ7(const PandaGeometry& g, const ScrewChain& chain, const Pose& target, double q7,
+                     const Eigen::VectorXd& seed, SolutionsAtQ7& out,
+                     double bound = std::numeric_limits<double>::infinity())
 {
     out.count = 0;
+    const bool pruning = bound < std::numeric_limits<double>::infinity();
+    double best = std::numeric_limits<double>::infinity();
     // The first six joints must reach G = target * (E7(q7) * home)^-1.
     Pose e7 = Pose::Identity();
     e7.linear() = rotationAbout(g.h[6], q7);
@@ -163,12 +189,17 @@ void solveSixForQ7(const PandaGeometry& g, const Pose& target, double q7, const 
     const double reachLength = reach.norm();
     const subproblems::Angles elbow =
         subproblems::rotationToDistance(g.h[3], g.wrist - g.p[3], g.shoulder - g.p[3], reachLength);
+    if (pruning && !elbow.exact)
+        return best;
     // The current axis 6 (E6 leaves its own axis alone).
     const Eigen::Vector3d axis6 = goalRotation * g.h[5];
 
     for (int i4 = 0; i4 < elbow.count; ++i4)
     {
         const double q4 = elbow.angles[static_cast<std::size_t>(i4)];
+        const double violation4 = jointViolation(chain, 3, q4);
+        if (violation4 > bound)
+            continue;
         const Eigen::Matrix3d r4 = rotationAbout(g.h[3], q4);
         const Eigen::Vector3d elbowReach = g.p[3] + r4 * (g.wrist - g.p[3]) - g.shoulder;
         // R123 = Rot(reach, phi) * align, align any rotation taking the elbow's reach onto the goal's.
@@ -180,6 +211,8 @@ void solveSixForQ7(const PandaGeometry& g, const Pose& target, double q7, const 
             spin = elbowReach.normalized();
         // The current axis 5 keeps its angle to the current axis 6.
         const subproblems::Angles spins = subproblems::rotationToPlane(axis6, spin, align * r4 * g.h[4], g.cos56);
+        if (pruning && !spins.exact)
+            continue;
         for (int iphi = 0; iphi < spins.count; ++iphi)
         {
             const Eigen::Matrix3d r123 = rotationAbout(spin, spins.angles[static_cast<std::size_t>(iphi)]) * align;
@@ -198,51 +231,37 @@ void solveSixForQ7(const PandaGeometry& g, const Pose& target, double q7, const 
             {
                 shoulder = subproblems::twoRotationsMeet(g.h[0], axis3, g.h[1], g.h[2]);
             }
+            if (pruning && !shoulder.exact)
+                continue;
             for (int i12 = 0; i12 < shoulder.count; ++i12)
             {
                 const auto& pair = shoulder.pairs[static_cast<std::size_t>(i12)];
                 const double q1 = -pair[0], q2 = pair[1];
+                const double violation12 = violation4 + jointViolation(chain, 0, q1) + jointViolation(chain, 1, q2);
+                if (violation12 > bound)
+                    continue;
                 const Eigen::Matrix3d r12 = rotationAbout(g.h[0], q1) * rotationAbout(g.h[1], q2);
-                const Eigen::Matrix3d r3 = r12.transpose() * r123;
-                const double q3 = subproblems::rotationOnto(g.h[2], g.across3, r3 * g.across3).angles[0];
+                const double q3 = angleOnto(g.h[2], g.across3, r12.transpose() * r123 * g.across3);
+                const double violation123 = violation12 + jointViolation(chain, 2, q3);
+                if (violation123 > bound)
+                    continue;
                 const Eigen::Matrix3d r1234 = r123 * r4;
-                const double q5 = subproblems::rotationOnto(g.h[4], g.h[5], r1234.transpose() * axis6).angles[0];
-                const Eigen::Matrix3d r6 =
-                    rotationAbout(g.h[4], q5).transpose() * r1234.transpose() * goalRotation;
-                const double q6 = subproblems::rotationOnto(g.h[5], g.across6, r6 * g.across6).angles[0];
-                Vec7& q = out.q[static_cast<std::size_t>(out.count)];
-                q << q1, q2, q3, q4, q5, q6, q7;
-                out.exact[static_cast<std::size_t>(out.count)] = elbow.exact && spins.exact && shoulder.exact;
-                ++out.count;
+                const double q5 = angleOnto(g.h[4], g.h[5], r1234.transpose() * axis6);
+                const Eigen::Matrix3d r6 = rotationAbout(g.h[4], q5).transpose() * r1234.transpose() * goalRotation;
+                const double q6 = angleOnto(g.h[5], g.across6, r6 * g.across6);
+                const double violation =
+                    violation123 + jointViolation(chain, 4, q5) + jointViolation(chain, 5, q6) +
+                    jointViolation(chain, 6, q7);
+                if (violation > bound)
+                    continue;
+                const auto slot = static_cast<std::size_t>(out.count++);
+                out.q[slot] << q1, q2, q3, q4, q5, q6, q7;
+                out.exact[slot] = elbow.exact && spins.exact && shoulder.exact;
+                if (out.exact[slot] && out.q[slot].allFinite())
+                    best = std::min(best, violation);
             }
         }
     }
-}
-
-/// How far q lies outside the limits (rad, summed over the joints) after the best 2 pi shift of
-/// each angle; 0 exactly when ScrewChain::fitIntoLimits accepts it.
-double limitViolation(const ScrewChain& chain, const Vec7& q)
-{
-    double violation = 0.0;
-    for (Eigen::Index i = 0; i < 7; ++i)
-    {
-        const double lo = chain.lowerLimits[i], hi = chain.upperLimits[i];
-        const double kMin = std::ceil((lo - kLimitTolerance - q[i]) / kTurn);
-        const double kMax = std::floor((hi + kLimitTolerance - q[i]) / kTurn);
-        if (kMin <= kMax)
-            continue;
-        violation += std::min(lo - (q[i] + kMax * kTurn), q[i] + kMin * kTurn - hi);
-    }
-    return violation;
-}
-
-/// The smallest violation among the exact solutions (infinity when none is exact).
-double bestViolation(const ScrewChain& chain, const SolutionsAtQ7& solutions)
-{
-    double best = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < solutions.count; ++i)
-        if (solutions.exact[static_cast<std::size_t>(i)] && solutions.q[static_cast<std::size_t>(i)].allFinite())
-            best = std::min(best, limitViolation(chain, solutions.q[static_cast<std::size_t>(i)]));
     return best;
 }
 
@@ -257,8 +276,11 @@ void append(const SolutionsAtQ7& solutions, bool evenIfNoneIsExact, std::vector<
 }
 
 // The sweep of q7: a first pass every kFirstStep rad outwards from the seed, alternating sides,
-// then passes at the midpoints of the previous ones (half the step each time).
-constexpr double kFirstStep = 0.1;
+// then passes at the midpoints of the previous ones (half the step each time). On the bench's
+// Panda queries the seed's q7 is feasible for 36 % and the narrowest feasible q7 interval seen
+// was 0.025 rad wide: 0.5 rad first (12 values across the Panda's range) needs 4.5 values on
+// average and reaches 1/64 rad spacing within 500 (0.1 rad needed 14.7).
+constexpr double kFirstStep = 0.5;
 
 } // namespace
 
@@ -279,7 +301,7 @@ void PandaTypeFamily::solveAtQ7(const ScrewChain& chain, const Pose& target, dou
 {
     const PandaGeometry geometry(chain, 1e-6);
     SolutionsAtQ7 solutions;
-    solveSixForQ7(geometry, target, q7, seed.size() == 7 ? seed : Eigen::VectorXd(Eigen::VectorXd::Zero(7)),
+    solveSixForQ7(geometry, chain, target, q7, seed.size() == 7 ? seed : Eigen::VectorXd(Eigen::VectorXd::Zero(7)),
                   solutions);
     append(solutions, false, out);
 }
@@ -293,20 +315,19 @@ void PandaTypeFamily::solve(const ScrewChain& chain, const ClosedFormRequest& re
     const double start = std::clamp(seed[6], lo, hi);
     const int budget = std::max(1, request.maxIterations);
 
-    SolutionsAtQ7 current, best;
+    SolutionsAtQ7 solutions;
     double bestScore = std::numeric_limits<double>::infinity();
-    bool haveBest = false;
+    double bestQ7 = start;
     int tried = 0;
-    // Evaluates q7; true when a solution there fits the limits (the sweep stops).
+    // Evaluates q7 (dropping branches worse than the best so far); true when a solution there
+    // fits the limits (the sweep stops).
     const auto tryQ7 = [&](double q7) {
         ++tried;
-        solveSixForQ7(geometry, request.target, q7, seed, current);
-        const double score = bestViolation(chain, current);
-        if (!haveBest || score < bestScore)
+        const double score = solveSixForQ7(geometry, chain, request.target, q7, seed, solutions, bestScore);
+        if (score < bestScore)
         {
-            best = current;
             bestScore = score;
-            haveBest = true;
+            bestQ7 = q7;
         }
         return score == 0.0;
     };
@@ -339,7 +360,11 @@ void PandaTypeFamily::solve(const ScrewChain& chain, const ClosedFormRequest& re
             break;
     }
     out.iterations += tried;
-    append(best, true, out.solutions);
+    // Where the sweep stopped, pruning dropped only branches outside the limits; otherwise the
+    // closest q7 is solved again in full.
+    if (!found)
+        solveSixForQ7(geometry, chain, request.target, bestQ7, seed, solutions);
+    append(solutions, true, out.solutions);
 }
 
 } // namespace simox::ik
