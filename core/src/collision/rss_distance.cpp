@@ -71,22 +71,15 @@ double segmentRectangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d&
 
 double rectangleDistanceLowerBound(const RectanglePair& pair)
 {
-    const Eigen::Matrix3d& r = pair.r;
-    const Eigen::Vector3d& t = pair.t;
-    const double a0 = pair.halfA.x(), a1 = pair.halfA.y();
-    const double b0 = pair.halfB.x(), b1 = pair.halfB.y();
-    // On A's axes x, y, z: A spans [-a_k, a_k] (0 along z); B spans t_k +- its projection.
-    double gap = std::abs(t.z()) - (b0 * std::abs(r(2, 0)) + b1 * std::abs(r(2, 1)));
-    gap = std::max(gap, std::abs(t.x()) - a0 - (b0 * std::abs(r(0, 0)) + b1 * std::abs(r(0, 1))));
-    gap = std::max(gap, std::abs(t.y()) - a1 - (b0 * std::abs(r(1, 0)) + b1 * std::abs(r(1, 1))));
-    // On B's axes: B spans [-b_k, b_k] (0 along its normal) around t . axis.
-    gap = std::max(gap,
-                   std::abs(t.dot(r.col(2))) - (a0 * std::abs(r(0, 2)) + a1 * std::abs(r(1, 2))));
-    gap = std::max(gap, std::abs(t.dot(r.col(0))) - b0 -
-                            (a0 * std::abs(r(0, 0)) + a1 * std::abs(r(1, 0))));
-    gap = std::max(gap, std::abs(t.dot(r.col(1))) - b1 -
-                            (a0 * std::abs(r(0, 1)) + a1 * std::abs(r(1, 1))));
-    return std::max(gap, 0.0);
+    double r[3][3], absR[3][3];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+        {
+            r[i][j] = pair.r(i, j);
+            absR[i][j] = std::abs(r[i][j]);
+        }
+    const double t[3] = {pair.t[0], pair.t[1], pair.t[2]};
+    return std::max(rectangleProjectionGap(r, absR, t, pair.halfA, pair.halfB), 0.0);
 }
 
 double rectangleDistance(const RectanglePair& pair, double cap)
