@@ -75,12 +75,25 @@ struct MovedNode
     Eigen::Vector3d rssCenter;
 
     MovedNode(const ObbNode& n, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation)
-        : node(&n), center(rotation * n.center + translation),
-          rssCenter(rotation * n.rssCenter + translation)
+        : node(&n), center(moved(rotation, n.center, translation)),
+          rssCenter(moved(rotation, n.rssCenter, translation))
     {
-        // Column by column: matrix-vector products of fixed size inline fully.
+        SIMOX_UNROLL_3
         for (int j = 0; j < 3; ++j)
-            axes.col(j) = rotation * n.axes.col(j);
+            axes.col(j) = moved(rotation, n.axes.col(j), Eigen::Vector3d::Zero());
+    }
+
+    /// rotation * p + translation written out: Eigen's product assignment was an out-of-line
+    /// call here.
+    static Eigen::Vector3d moved(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& p,
+                                 const Eigen::Vector3d& translation)
+    {
+        return {rotation(0, 0) * p[0] + rotation(0, 1) * p[1] + rotation(0, 2) * p[2] +
+                    translation[0],
+                rotation(1, 0) * p[0] + rotation(1, 1) * p[1] + rotation(1, 2) * p[2] +
+                    translation[1],
+                rotation(2, 0) * p[0] + rotation(2, 1) * p[1] + rotation(2, 2) * p[2] +
+                    translation[2]};
     }
 };
 
