@@ -281,6 +281,8 @@ void append(const SolutionsAtQ7& solutions, bool evenIfNoneIsExact, std::vector<
 // was 0.025 rad wide: 0.5 rad first (12 values across the Panda's range) needs 4.5 values on
 // average and reaches 1/64 rad spacing within 500 (0.1 rad needed 14.7).
 constexpr double kFirstStep = 0.5;
+// Finer q7 steps than this change the pose by less than the solver's verification notices.
+constexpr double kSmallestStep = 1e-7;
 
 } // namespace
 
@@ -312,7 +314,7 @@ void PandaTypeFamily::solve(const ScrewChain& chain, const ClosedFormRequest& re
     const Eigen::VectorXd seed =
         request.seed.size() == 7 ? request.seed : Eigen::VectorXd(0.5 * (chain.lowerLimits + chain.upperLimits));
     const double lo = chain.lowerLimits[6], hi = chain.upperLimits[6];
-    const double start = std::clamp(seed[6], lo, hi);
+    const double start = std::isfinite(seed[6]) ? std::clamp(seed[6], lo, hi) : 0.5 * (lo + hi);
     const int budget = std::max(1, request.maxIterations);
 
     SolutionsAtQ7 solutions;
@@ -335,29 +337,21 @@ void PandaTypeFamily::solve(const ScrewChain& chain, const ClosedFormRequest& re
     bool found = tryQ7(start);
     // Pass k visits offsets (2j + 1) * step for step = kFirstStep / 2^k (k >= 1), and j * step
     // (j >= 1) in the first pass: together every multiple of the finest step, coarse ones first.
+    // A pass whose offsets all leave q7's range still leads to finer ones (narrow ranges).
     for (int pass = 0; !found && tried < budget; ++pass)
     {
         const double step = kFirstStep / std::ldexp(1.0, pass);
-        if (step < 1e-9)
+        if (step < kSmallestStep)
             break;
-        bool anyInside = false;
         for (int j = 0; !found && tried < budget; ++j)
         {
             const double offset = pass == 0 ? (j + 1) * step : (2 * j + 1) * step;
-            bool inside = false;
-            for (const double q7 : {start + offset, start - offset})
-            {
-                if (q7 < lo || q7 > hi || found || tried >= budget)
-                    continue;
-                inside = true;
-                found = tryQ7(q7);
-            }
-            if (!inside)
+            if (start + offset > hi && start - offset < lo)
                 break;
-            anyInside = true;
+            for (const double q7 : {start + offset, start - offset})
+                if (q7 >= lo && q7 <= hi && !found && tried < budget)
+                    found = tryQ7(q7);
         }
-        if (!anyInside)
-            break;
     }
     out.iterations += tried;
     // Where the sweep stopped, pruning dropped only branches outside the limits; otherwise the
