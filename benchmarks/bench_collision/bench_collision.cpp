@@ -40,6 +40,10 @@ struct Row
     std::string backend;
     double collisionNsMedian = 0.0;
     double distanceNsMedian = 0.0;
+    // The same split by answer: overlapping poses (distance 0) and separated ones, whose
+    // searches differ in kind, so that a change to one is not hidden in the overall median.
+    double distanceNsMedianOverlapping = 0.0;
+    double distanceNsMedianSeparated = 0.0;
     int collisions = 0;
     double buildMs = 0.0;
 };
@@ -96,14 +100,17 @@ void measure(Row& row, std::size_t poses, std::size_t stride, Collide&& collide,
     }
     row.collisionNsMedian = median(times);
     times.clear();
+    std::vector<double> overlapping, separated;
     for (std::size_t i = 0; i < poses; i += stride)
     {
         const Clock::time_point start = Clock::now();
-        volatile double d = distance(i);
-        static_cast<void>(d);
+        const double d = distance(i);
         times.push_back(nsSince(start));
+        (d > 0.0 ? separated : overlapping).push_back(times.back());
     }
     row.distanceNsMedian = median(times);
+    row.distanceNsMedianOverlapping = median(overlapping);
+    row.distanceNsMedianSeparated = median(separated);
 }
 
 } // namespace
@@ -256,7 +263,7 @@ int main(int argc, char** argv)
         table << "poses " << poses.size() << ", distance on every " << stride << "th pose ("
               << (poses.size() + stride - 1) / stride << " queries)\n";
         table << "backend       collision ns   distance ns   collisions   build ms"
-              << (raw ? "   coll/raw   dist/raw" : "") << "\n";
+              << (raw ? "   coll/raw   dist/raw   (overlapping   separated)" : "") << "\n";
         for (const Row& row : rows)
         {
             char line[200];
@@ -265,9 +272,11 @@ int main(int argc, char** argv)
             table << line;
             if (raw)
             {
-                std::snprintf(line, sizeof line, "   %8.3f   %8.3f",
+                std::snprintf(line, sizeof line, "   %8.3f   %8.3f   (%11.3f %11.3f)",
                               row.collisionNsMedian / raw->collisionNsMedian,
-                              row.distanceNsMedian / raw->distanceNsMedian);
+                              row.distanceNsMedian / raw->distanceNsMedian,
+                              row.distanceNsMedianOverlapping / raw->distanceNsMedianOverlapping,
+                              row.distanceNsMedianSeparated / raw->distanceNsMedianSeparated);
                 table << line;
             }
             table << "\n";
@@ -281,6 +290,10 @@ int main(int argc, char** argv)
                 std::cout << "  {\"backend\": \"" << row.backend
                           << "\", \"collision_ns_median\": " << row.collisionNsMedian
                           << ", \"distance_ns_median\": " << row.distanceNsMedian
+                          << ", \"distance_ns_median_overlapping\": "
+                          << row.distanceNsMedianOverlapping
+                          << ", \"distance_ns_median_separated\": "
+                          << row.distanceNsMedianSeparated
                           << ", \"collisions\": " << row.collisions
                           << ", \"build_ms\": " << row.buildMs << ", \"poses\": " << poses.size()
                           << ", \"distance_queries\": " << (poses.size() + stride - 1) / stride
