@@ -315,3 +315,39 @@ TEST(UrTypeFamily, WristPointOnAxis1TakesTheSeedsQ1WithoutShoulderOffset)
         EXPECT_LT(rotationError(chain.forward(s), target), 1e-9) << s.transpose();
     }
 }
+
+TEST(UrTypeFamily, ShoulderDoubleRootGivesVerifiedSolutions)
+{
+    // The wrist point at exactly the shoulder offset from axis 1 (straight above the shoulder
+    // in the arm's plane): both q1 branches merge, q1 from a double root.
+    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile(kUr5));
+    const BenchArm arm(benchFile(kUr5));
+    const ScrewChain chain = arm.screwChain();
+    Eigen::VectorXd q(6);
+    q << 0.5, -1.4, 0.6, -0.9, 0.8, 0.4;
+    Pose target = arm.forward(q);
+    const Eigen::Vector3d& h1 = chain.axes[0];
+    const Eigen::Vector3d wrist = target * chain.home.inverse() * chain.points[5];
+    const Eigen::Vector3d fromAxis1 =
+        wrist - chain.points[0] - h1 * h1.dot(wrist - chain.points[0]);
+    const Eigen::Vector3d shoulderAxis =
+        simox::ik::subproblems::rotationAbout(h1, q[0]) * chain.axes[1];
+    const Eigen::Vector3d inArmPlane = fromAxis1 - shoulderAxis * shoulderAxis.dot(fromAxis1);
+    ASSERT_GT(inArmPlane.norm(), 1.0); // the move below is a real one
+    target.translation() -= inArmPlane;
+
+    const std::vector<Eigen::VectorXd> solutions = solveFor(chain, target, q);
+    ASSERT_FALSE(solutions.empty());
+    for (const Eigen::VectorXd& s : solutions)
+    {
+        ASSERT_TRUE(s.allFinite()) << s.transpose();
+        EXPECT_LT(std::abs(std::remainder(s[0] - solutions[0][0], 2.0 * M_PI)), 1e-6)
+            << "one q1 branch";
+        EXPECT_LT(positionError(arm.forward(s), target), 1e-4) << s.transpose();
+        EXPECT_LT(rotationError(arm.forward(s), target), 1e-7) << s.transpose();
+    }
+    const simox::ik::IkResult r = simox::ik::AnalyticIkSolver().solve(arm.problem(target, q));
+    ASSERT_TRUE(r.success) << r.message;
+    EXPECT_LT(positionError(arm.forward(r.q), target), 0.1);
+    EXPECT_LT(rotationError(arm.forward(r.q), target), 1e-3);
+}
