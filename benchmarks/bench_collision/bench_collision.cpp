@@ -292,8 +292,7 @@ int main(int argc, char** argv)
                           << ", \"distance_ns_median\": " << row.distanceNsMedian
                           << ", \"distance_ns_median_overlapping\": "
                           << row.distanceNsMedianOverlapping
-                          << ", \"distance_ns_median_separated\": "
-                          << row.distanceNsMedianSeparated
+                          << ", \"distance_ns_median_separated\": " << row.distanceNsMedianSeparated
                           << ", \"collisions\": " << row.collisions
                           << ", \"build_ms\": " << row.buildMs << ", \"poses\": " << poses.size()
                           << ", \"distance_queries\": " << (poses.size() + stride - 1) / stride

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <VirtualRobot/VirtualRobotException.h>
 #include <random>
 #include <simox/collision/brute_force.hpp>
 #include <simox/collision/pqp_backend.hpp>
@@ -162,5 +163,64 @@ TEST(PqpBackend, AllContactsAreIntersectingTrianglePairs)
         // Each contact lies on both boxes' surfaces.
         EXPECT_LT(distanceToSurface(contact.position, box, Eigen::Isometry3d::Identity()), 1e-6);
         EXPECT_LT(distanceToSurface(contact.position, box, shifted), 1e-6);
+    }
+}
+
+TEST(PqpBackend, NodeDistanceBoundIsExactForParallelTriangles)
+{
+    // One triangle per model: the root is a flat box in the triangle's plane. The copy 3 mm
+    // above it, shifted sideways within the plane, is 3 mm away, which the gap along the
+    // normal axis says exactly.
+    const auto backend = std::make_shared<PqpBackend>();
+    geometry::TriMesh triangle;
+    triangle.vertices = {{0.0f, 0.0f, 0.0f}, {10.0f, 0.0f, 0.0f}, {0.0f, 20.0f, 0.0f}};
+    triangle.triangles = {{0, 1, 2}};
+    const auto model = backend->createModel(triangle);
+    Eigen::Isometry3d above = Eigen::Isometry3d::Identity();
+    above.translation() = Eigen::Vector3d(2.0, 1.0, 3.0);
+    const pqp::NodeBoundCheck check = pqp::checkNodeDistanceLowerBound(*model, 0, *model, 0, above);
+    EXPECT_NEAR(check.exact, 3.0, 1e-9);
+    EXPECT_NEAR(check.lowerBound, 3.0, 1e-6);
+    EXPECT_THROW(
+        pqp::checkNodeDistanceLowerBound(*model, pqp::treeNodeCount(*model), *model, 0, above),
+        VirtualRobot::VirtualRobotException);
+}
+
+TEST(PqpBackend, NodeDistanceBoundNeverExceedsTheDistanceOfTheNodesTriangles)
+{
+    // The search prunes a node pair when this bound reaches the best distance so far: a bound
+    // above the true distance would lose the answer. Random node pairs of real trees at random
+    // poses, against the brute-force distance of the triangles below both nodes.
+    const auto backend = std::make_shared<PqpBackend>();
+    std::mt19937 rng(5);
+    for (const Case& c : smallCases())
+    {
+        const auto ma = backend->createModel(c.a);
+        const auto mb = backend->createModel(c.b);
+        std::uniform_int_distribution<std::size_t> nodeA(0, pqp::treeNodeCount(*ma) - 1);
+        std::uniform_int_distribution<std::size_t> nodeB(0, pqp::treeNodeCount(*mb) - 1);
+        int separated = 0;
+        double boundShare = 0.0;
+        for (int i = 0; i < 400; ++i)
+        {
+            const Eigen::Isometry3d bInA = randomPose(rng, c.range);
+            // A quarter of the pairs are the roots, whose triangle sets are the whole meshes.
+            const std::size_t x = i % 4 == 0 ? 0 : nodeA(rng);
+            const std::size_t y = i % 4 == 0 ? 0 : nodeB(rng);
+            const pqp::NodeBoundCheck check =
+                pqp::checkNodeDistanceLowerBound(*ma, x, *mb, y, bInA);
+            ASSERT_GE(check.lowerBound, 0.0) << c.name << " pair " << i;
+            ASSERT_LE(check.lowerBound, check.exact + 1e-9 * (1.0 + check.exact))
+                << c.name << " pair " << i << " nodes " << x << ", " << y;
+            if (check.exact > 1.0)
+            {
+                ++separated;
+                boundShare += check.lowerBound / check.exact;
+            }
+        }
+        // Not a bound that is trivially 0: on separated pairs it recovers most of the distance
+        // (0.70-0.80 of it on average with these seeds).
+        ASSERT_GT(separated, 100) << c.name;
+        EXPECT_GT(boundShare / separated, 0.6) << c.name;
     }
 }

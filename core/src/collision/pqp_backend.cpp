@@ -8,6 +8,7 @@
 #include <limits>
 #include <simox/collision/pqp_backend.hpp>
 #include <simox/collision/triangle_tests.hpp>
+#include <string>
 #include <vector>
 
 // Fully unrolled loops over the three axes: -O2 does not unroll them, and the unrolled bodies
@@ -88,12 +89,10 @@ struct MovedNode
     static Eigen::Vector3d moved(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& p,
                                  const Eigen::Vector3d& translation)
     {
-        return {rotation(0, 0) * p[0] + rotation(0, 1) * p[1] + rotation(0, 2) * p[2] +
-                    translation[0],
-                rotation(1, 0) * p[0] + rotation(1, 1) * p[1] + rotation(1, 2) * p[2] +
-                    translation[1],
-                rotation(2, 0) * p[0] + rotation(2, 1) * p[1] + rotation(2, 2) * p[2] +
-                    translation[2]};
+        return {
+            rotation(0, 0) * p[0] + rotation(0, 1) * p[1] + rotation(0, 2) * p[2] + translation[0],
+            rotation(1, 0) * p[0] + rotation(1, 1) * p[1] + rotation(1, 2) * p[2] + translation[1],
+            rotation(2, 0) * p[0] + rotation(2, 1) * p[1] + rotation(2, 2) * p[2] + translation[2]};
     }
 };
 
@@ -229,8 +228,7 @@ double nodeDistanceLowerBound(const ObbNode& x, const MovedNode& y, double enoug
         SIMOX_UNROLL_3
         for (int i = 0; i < 3; ++i)
             spread += ea[i] * std::abs(direction[i]);
-        const double centres =
-            direction[0] * t[0] + direction[1] * t[1] + direction[2] * t[2];
+        const double centres = direction[0] * t[0] + direction[1] * t[1] + direction[2] * t[2];
         gap = std::max(gap, (centres - spread) / std::sqrt(lengthSq));
     }
     return gap;
@@ -357,10 +355,10 @@ DistanceSearch searchDistance(const ObbTree& ta, const ObbTree& tb, const Relati
         heap.push_back(pair);
         std::push_heap(heap.begin(), heap.end(), nearerOnTop);
     };
-    NodePair current{
-        0, 0,
-        nodeDistanceLowerBound(ta.nodes[0], MovedNode(tb.nodes[0], rel.rotation, rel.translation),
-                               std::numeric_limits<double>::infinity())};
+    NodePair current{0, 0,
+                     nodeDistanceLowerBound(ta.nodes[0],
+                                            MovedNode(tb.nodes[0], rel.rotation, rel.translation),
+                                            std::numeric_limits<double>::infinity())};
     bool firstDescent = true;
     if (pruned(current.lowerBound))
         return {};
@@ -558,5 +556,61 @@ DistanceResult PqpBackend::doDistance(const CollisionModel& a, const Eigen::Isom
     result.pointOnB = poseA * search.onB;
     return result;
 }
+
+namespace pqp
+{
+
+std::size_t treeNodeCount(const CollisionModel& model)
+{
+    return asTree(model).nodes.size();
+}
+
+NodeBoundCheck checkNodeDistanceLowerBound(const CollisionModel& a, std::size_t nodeA,
+                                           const CollisionModel& b, std::size_t nodeB,
+                                           const Eigen::Isometry3d& bInA)
+{
+    const ObbTree& ta = asTree(a);
+    const ObbTree& tb = asTree(b);
+    if (nodeA >= ta.nodes.size() || nodeB >= tb.nodes.size())
+        throw VirtualRobot::VirtualRobotException(
+            "pqp::checkNodeDistanceLowerBound: node index out of range (trees of " +
+            std::to_string(ta.nodes.size()) + " and " + std::to_string(tb.nodes.size()) +
+            " nodes)");
+    const Relative rel(Eigen::Isometry3d::Identity(), bInA);
+    auto trianglesUnder = [](const ObbTree& tree, std::size_t root)
+    {
+        std::vector<std::int32_t> found;
+        std::vector<std::size_t> open{root};
+        while (!open.empty())
+        {
+            const ObbNode& node = tree.nodes[open.back()];
+            open.pop_back();
+            if (node.isLeaf())
+            {
+                found.push_back(node.triangle);
+                continue;
+            }
+            open.push_back(static_cast<std::size_t>(node.firstChild));
+            open.push_back(static_cast<std::size_t>(node.firstChild) + 1);
+        }
+        return found;
+    };
+    NodeBoundCheck check;
+    check.lowerBound = nodeDistanceLowerBound(
+        ta.nodes[nodeA], MovedNode(tb.nodes[nodeB], rel.rotation, rel.translation),
+        std::numeric_limits<double>::infinity());
+    check.exact = std::numeric_limits<double>::infinity();
+    for (std::int32_t i : trianglesUnder(ta, nodeA))
+        for (std::int32_t j : trianglesUnder(tb, nodeB))
+        {
+            const ObbTree::Triangle bTriangle = rel.apply(tb.triangles[j]);
+            Eigen::Vector3d onA, onB;
+            check.exact = std::min(
+                check.exact, triangleDistance(ta.triangles[i].data(), bTriangle.data(), onA, onB));
+        }
+    return check;
+}
+
+} // namespace pqp
 
 } // namespace simox::collision

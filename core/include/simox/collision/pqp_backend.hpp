@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <simox/collision/collision_backend.hpp>
 #include <simox/core/export.hpp>
 
@@ -28,5 +29,29 @@ class SIMOX_CORE_EXPORT PqpBackend : public CollisionBackend
                               const CollisionModel& b, const Eigen::Isometry3d& poseB,
                               const DistanceRequest& request) const override;
 };
+
+namespace pqp
+{
+
+/// Test access to the distance search's pruning bound (models made by PqpBackend).
+struct NodeBoundCheck
+{
+    double lowerBound; ///< the bound the search prunes with
+    double exact;      ///< the distance between the two nodes' triangles, by brute force
+};
+
+/// Number of nodes of a `pqp` model's tree.
+SIMOX_CORE_EXPORT std::size_t treeNodeCount(const CollisionModel& model);
+
+/// The lower bound and the exact distance for node `nodeA` of `a` and node `nodeB` of `b`,
+/// with `b`'s frame at `bInA` in `a`'s. Throws VirtualRobot::VirtualRobotException on a node
+/// index out of range or a model of another backend.
+SIMOX_CORE_EXPORT NodeBoundCheck checkNodeDistanceLowerBound(const CollisionModel& a,
+                                                             std::size_t nodeA,
+                                                             const CollisionModel& b,
+                                                             std::size_t nodeB,
+                                                             const Eigen::Isometry3d& bInA);
+
+} // namespace pqp
 
 } // namespace simox::collision
