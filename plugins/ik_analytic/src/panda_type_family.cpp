@@ -152,6 +152,8 @@ struct SolutionsAtQ7
 double jointViolation(const ScrewChain& chain, Eigen::Index i, double angle)
 {
     const double lo = chain.lowerLimits[i], hi = chain.upperLimits[i];
+    if (angle >= lo && angle <= hi)
+        return 0.0;
     const double kMin = std::ceil((lo - kLimitTolerance - angle) / kTurn);
     const double kMax = std::floor((hi + kLimitTolerance - angle) / kTurn);
     if (kMin <= kMax)
@@ -277,9 +279,9 @@ void append(const SolutionsAtQ7& solutions, bool evenIfNoneIsExact, std::vector<
 
 // The sweep of q7: a first pass every kFirstStep rad outwards from the seed, alternating sides,
 // then passes at the midpoints of the previous ones (half the step each time). On the bench's
-// Panda queries the seed's q7 is feasible for 36 % and the narrowest feasible q7 interval seen
-// was 0.025 rad wide: 0.5 rad first (12 values across the Panda's range) needs 4.5 values on
-// average and reaches 1/64 rad spacing within 500 (0.1 rad needed 14.7).
+// 10,000 Panda queries the seed's q7 is feasible for 37 %; among the first 1,000 the narrowest
+// feasible q7 interval was 0.025 rad wide. 0.5 rad first (12 values across the Panda's range)
+// needs 4.5 values on average and reaches 1/64 rad spacing within 500 (0.1 rad needed 14.7).
 constexpr double kFirstStep = 0.5;
 // Finer q7 steps than this change the pose by less than the solver's verification notices.
 constexpr double kSmallestStep = 1e-7;
