@@ -94,12 +94,14 @@ TEST_F(PandaTypeFamilyTest, ShoulderThatIsNotSphericalDoesNotMatch)
     // 5 mm sideways makes it miss the point where axes 1 and 2 meet by 5 mm.
     ScrewChain offset = chain;
     offset.points[2] += Eigen::Vector3d(5.0, 0.0, 0.0);
-    EXPECT_EQ(family.mismatch(offset), "axis 3 misses the meeting point of axes 1 and 2 by 5 mm: no spherical shoulder");
+    EXPECT_EQ(family.mismatch(offset),
+              "axis 3 misses the meeting point of axes 1 and 2 by 5 mm: no spherical shoulder");
 
     // Axis 2 (along y through z = 333) lifted by 3 mm no longer meets axis 1 (the z axis).
     ScrewChain lifted = chain;
     lifted.points[1] += Eigen::Vector3d(3.0, 0.0, 0.0);
-    EXPECT_EQ(family.mismatch(lifted), "axes 1 and 2 do not meet (3 mm apart): no spherical shoulder");
+    EXPECT_EQ(family.mismatch(lifted),
+              "axes 1 and 2 do not meet (3 mm apart): no spherical shoulder");
 
     const simox::ik::AnalyticIkSolver solver;
     std::string why;
@@ -124,7 +126,8 @@ TEST_F(PandaTypeFamilyTest, ElbowOnTheShoulderDoesNotMatch)
     // Axis 4 through the shoulder point: the elbow no longer changes the reach.
     ScrewChain elbow = chain;
     elbow.points[3] = Eigen::Vector3d(0.0, 0.0, 333.0);
-    EXPECT_EQ(family.mismatch(elbow), "the shoulder point lies on axis 4 (the elbow would not change the reach)");
+    EXPECT_EQ(family.mismatch(elbow),
+              "the shoulder point lies on axis 4 (the elbow would not change the reach)");
 }
 
 TEST_F(PandaTypeFamilyTest, SolutionsForFixedQ7ReproduceThePoseAndIncludeTheOrigin)
@@ -151,7 +154,8 @@ TEST_F(PandaTypeFamilyTest, SolutionsForFixedQ7ReproduceThePoseAndIncludeTheOrig
             EXPECT_LT(orientationError(engine, target), 1e-9) << "trial " << trial;
             nearest = std::min(nearest, angularDistance(s, q));
         }
-        EXPECT_LT(nearest, 1e-7) << "trial " << trial << ": the original configuration is not among the solutions";
+        EXPECT_LT(nearest, 1e-7) << "trial " << trial
+                                 << ": the original configuration is not among the solutions";
         counted += static_cast<int>(solutions.size());
     }
     // The Panda's generic pose has 8 solutions at a fixed q7 in most cases, never fewer than 1.
@@ -196,7 +200,8 @@ TEST_F(PandaTypeFamilyTest, SolverMeetsTheBenchQueries)
     int successes = 0;
     for (std::size_t i = 0; i < queries.size(); ++i)
     {
-        const simox::ik::IkResult result = solver.solve(arm->problem(queries[i].target, queries[i].seed));
+        const simox::ik::IkResult result =
+            solver.solve(arm->problem(queries[i].target, queries[i].seed));
         if (!result.success)
             continue;
         ++successes;
@@ -282,7 +287,8 @@ TEST_F(PandaTypeFamilyTest, SeedsConfigurationIsKeptWhenItIsTheTarget)
     for (int trial = 0; trial < 20; ++trial)
     {
         const Eigen::VectorXd q = randomWithinLimits(*arm, random);
-        const simox::ik::IkResult result = simox::ik::AnalyticIkSolver().solve(arm->problem(arm->forward(q), q));
+        const simox::ik::IkResult result =
+            simox::ik::AnalyticIkSolver().solve(arm->problem(arm->forward(q), q));
         ASSERT_TRUE(result.success) << result.message;
         EXPECT_EQ(result.iterations, 1);
         EXPECT_LT((result.q - q).cwiseAbs().maxCoeff(), 1e-7);

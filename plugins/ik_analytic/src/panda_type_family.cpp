@@ -54,7 +54,8 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 /// A unit vector perpendicular to the unit vector h.
 Eigen::Vector3d perpendicular(const Eigen::Vector3d& h)
 {
-    const Eigen::Vector3d other = std::abs(h.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d other =
+        std::abs(h.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     return h.cross(other).normalized();
 }
 
@@ -71,10 +72,10 @@ struct PandaGeometry
 {
     std::array<Eigen::Vector3d, 7> h, p; ///< axes and points at q = 0
     Eigen::Vector3d shoulder = Eigen::Vector3d::Zero(), wrist = Eigen::Vector3d::Zero();
-    double cos56 = 0.0;                       ///< h5 . h6, kept by every configuration
-    Eigen::Vector3d across3, across6;         ///< perpendicular to h3, h6 (for their angles)
+    double cos56 = 0.0;               ///< h5 . h6, kept by every configuration
+    Eigen::Vector3d across3, across6; ///< perpendicular to h3, h6 (for their angles)
     Pose homeInverse = Pose::Identity();
-    std::string mismatch;                     ///< empty when the chain has this geometry
+    std::string mismatch; ///< empty when the chain has this geometry
 
     PandaGeometry(const ScrewChain& chain, double tolerance)
     {
@@ -96,7 +97,8 @@ struct PandaGeometry
         }
         if (gap > tolerance)
         {
-            mismatch = "axes 1 and 2 do not meet (" + number(gap) + " mm apart): no spherical shoulder";
+            mismatch =
+                "axes 1 and 2 do not meet (" + number(gap) + " mm apart): no spherical shoulder";
             return;
         }
         if (const double miss = distanceToLine(shoulder, p[2], h[2]); miss > tolerance)
@@ -128,7 +130,8 @@ struct PandaGeometry
         }
         if (const double off = distanceToLine(wrist, p[3], h[3]); off <= tolerance)
         {
-            mismatch = "the wrist point of axes 5 and 6 lies on axis 4 (the elbow would not change the reach)";
+            mismatch = "the wrist point of axes 5 and 6 lies on axis 4 (the elbow would not change "
+                       "the reach)";
             return;
         }
         cos56 = h[4].dot(h[5]);
@@ -204,20 +207,24 @@ double solveSixForQ7(const PandaGeometry& g, const ScrewChain& chain, const Pose
             continue;
         const Eigen::Matrix3d r4 = rotationAbout(g.h[3], q4);
         const Eigen::Vector3d elbowReach = g.p[3] + r4 * (g.wrist - g.p[3]) - g.shoulder;
-        // R123 = Rot(reach, phi) * align, align any rotation taking the elbow's reach onto the goal's.
+        // R123 = Rot(reach, phi) * align, align any rotation taking the elbow's reach onto the
+        // goal's.
         Eigen::Matrix3d align = Eigen::Matrix3d::Identity();
-        Eigen::Vector3d spin = reachLength > kTiny ? Eigen::Vector3d(reach / reachLength) : Eigen::Vector3d::UnitZ();
+        Eigen::Vector3d spin =
+            reachLength > kTiny ? Eigen::Vector3d(reach / reachLength) : Eigen::Vector3d::UnitZ();
         if (reachLength > kTiny && elbowReach.norm() > kTiny)
             align = Eigen::Quaterniond::FromTwoVectors(elbowReach, reach).toRotationMatrix();
         else if (elbowReach.norm() > kTiny)
             spin = elbowReach.normalized();
         // The current axis 5 keeps its angle to the current axis 6.
-        const subproblems::Angles spins = subproblems::rotationToPlane(axis6, spin, align * r4 * g.h[4], g.cos56);
+        const subproblems::Angles spins =
+            subproblems::rotationToPlane(axis6, spin, align * r4 * g.h[4], g.cos56);
         if (pruning && !spins.exact)
             continue;
         for (int iphi = 0; iphi < spins.count; ++iphi)
         {
-            const Eigen::Matrix3d r123 = rotationAbout(spin, spins.angles[static_cast<std::size_t>(iphi)]) * align;
+            const Eigen::Matrix3d r123 =
+                rotationAbout(spin, spins.angles[static_cast<std::size_t>(iphi)]) * align;
             // R1 R2 h3 = R123 h3, i.e. Rot(h1, -q1) R123 h3 = Rot(h2, q2) h3.
             const Eigen::Vector3d axis3 = r123 * g.h[2];
             subproblems::AnglePairs shoulder;
@@ -239,7 +246,8 @@ double solveSixForQ7(const PandaGeometry& g, const ScrewChain& chain, const Pose
             {
                 const auto& pair = shoulder.pairs[static_cast<std::size_t>(i12)];
                 const double q1 = -pair[0], q2 = pair[1];
-                const double violation12 = violation4 + jointViolation(chain, 0, q1) + jointViolation(chain, 1, q2);
+                const double violation12 =
+                    violation4 + jointViolation(chain, 0, q1) + jointViolation(chain, 1, q2);
                 if (violation12 > bound)
                     continue;
                 const Eigen::Matrix3d r12 = rotationAbout(g.h[0], q1) * rotationAbout(g.h[1], q2);
@@ -249,11 +257,12 @@ double solveSixForQ7(const PandaGeometry& g, const ScrewChain& chain, const Pose
                     continue;
                 const Eigen::Matrix3d r1234 = r123 * r4;
                 const double q5 = angleOnto(g.h[4], g.h[5], r1234.transpose() * axis6);
-                const Eigen::Matrix3d r6 = rotationAbout(g.h[4], q5).transpose() * r1234.transpose() * goalRotation;
+                const Eigen::Matrix3d r6 =
+                    rotationAbout(g.h[4], q5).transpose() * r1234.transpose() * goalRotation;
                 const double q6 = angleOnto(g.h[5], g.across6, r6 * g.across6);
-                const double violation =
-                    violation123 + jointViolation(chain, 4, q5) + jointViolation(chain, 5, q6) +
-                    jointViolation(chain, 6, q7);
+                const double violation = violation123 + jointViolation(chain, 4, q5) +
+                                         jointViolation(chain, 5, q6) +
+                                         jointViolation(chain, 6, q7);
                 if (violation > bound)
                     continue;
                 const auto slot = static_cast<std::size_t>(out.count++);
@@ -268,10 +277,12 @@ double solveSixForQ7(const PandaGeometry& g, const ScrewChain& chain, const Pose
 }
 
 /// Appends the exact solutions; when there is none, the closest ones (for a target out of reach).
-void append(const SolutionsAtQ7& solutions, bool evenIfNoneIsExact, std::vector<Eigen::VectorXd>& out)
+void append(const SolutionsAtQ7& solutions, bool evenIfNoneIsExact,
+            std::vector<Eigen::VectorXd>& out)
 {
-    const bool anyExact = std::any_of(solutions.exact.begin(), solutions.exact.begin() + solutions.count,
-                                      [](bool exact) { return exact; });
+    const bool anyExact =
+        std::any_of(solutions.exact.begin(), solutions.exact.begin() + solutions.count,
+                    [](bool exact) { return exact; });
     for (int i = 0; i < solutions.count; ++i)
         if (solutions.exact[static_cast<std::size_t>(i)] || (!anyExact && evenIfNoneIsExact))
             out.emplace_back(solutions.q[static_cast<std::size_t>(i)]);
@@ -300,21 +311,24 @@ std::string PandaTypeFamily::mismatch(const ScrewChain& chain, double tolerance)
     return PandaGeometry(chain, tolerance).mismatch;
 }
 
-void PandaTypeFamily::solveAtQ7(const ScrewChain& chain, const Pose& target, double q7, const Eigen::VectorXd& seed,
+void PandaTypeFamily::solveAtQ7(const ScrewChain& chain, const Pose& target, double q7,
+                                const Eigen::VectorXd& seed,
                                 std::vector<Eigen::VectorXd>& out) const
 {
     const PandaGeometry geometry(chain, 1e-6);
     SolutionsAtQ7 solutions;
-    solveSixForQ7(geometry, chain, target, q7, seed.size() == 7 ? seed : Eigen::VectorXd(Eigen::VectorXd::Zero(7)),
-                  solutions);
+    solveSixForQ7(geometry, chain, target, q7,
+                  seed.size() == 7 ? seed : Eigen::VectorXd(Eigen::VectorXd::Zero(7)), solutions);
     append(solutions, false, out);
 }
 
-void PandaTypeFamily::solve(const ScrewChain& chain, const ClosedFormRequest& request, ClosedFormCandidates& out) const
+void PandaTypeFamily::solve(const ScrewChain& chain, const ClosedFormRequest& request,
+                            ClosedFormCandidates& out) const
 {
     const PandaGeometry geometry(chain, 1e-6);
     const Eigen::VectorXd seed =
-        request.seed.size() == 7 ? request.seed : Eigen::VectorXd(0.5 * (chain.lowerLimits + chain.upperLimits));
+        request.seed.size() == 7 ? request.seed
+                                 : Eigen::VectorXd(0.5 * (chain.lowerLimits + chain.upperLimits));
     const double lo = chain.lowerLimits[6], hi = chain.upperLimits[6];
     const double start = std::isfinite(seed[6]) ? std::clamp(seed[6], lo, hi) : 0.5 * (lo + hi);
     const int budget = std::max(1, request.maxIterations);
@@ -325,9 +339,11 @@ void PandaTypeFamily::solve(const ScrewChain& chain, const ClosedFormRequest& re
     int tried = 0;
     // Evaluates q7 (dropping branches worse than the best so far); true when a solution there
     // fits the limits (the sweep stops).
-    const auto tryQ7 = [&](double q7) {
+    const auto tryQ7 = [&](double q7)
+    {
         ++tried;
-        const double score = solveSixForQ7(geometry, chain, request.target, q7, seed, solutions, bestScore);
+        const double score =
+            solveSixForQ7(geometry, chain, request.target, q7, seed, solutions, bestScore);
         if (score < bestScore)
         {
             bestScore = score;

@@ -25,14 +25,15 @@ class SIMOX_IK_ANALYTIC_EXPORT PandaTypeFamily : public ClosedFormFamily
     /// Sweeps q7 outwards from the seed's value (coarse steps first, then finer ones in the gaps)
     /// until one solution fits the limits; returns the solutions of that q7, or of the q7 that
     /// came closest to the limits when none fits within request.maxIterations values.
-    void solve(const ScrewChain& chain, const ClosedFormRequest& request, ClosedFormCandidates& out) const override;
+    void solve(const ScrewChain& chain, const ClosedFormRequest& request,
+               ClosedFormCandidates& out) const override;
 
     /// Every exact solution (up to 8) of the first six joints for a fixed q7, appended to `out`
     /// as full 7-joint configurations (angles in [-pi, pi], not shifted into the limits). `seed`
     /// picks the split of degenerate cases (e.g. joints 1 and 3 aligned). Only for chains
     /// without a mismatch().
-    void solveAtQ7(const ScrewChain& chain, const Pose& target, double q7, const Eigen::VectorXd& seed,
-                   std::vector<Eigen::VectorXd>& out) const;
+    void solveAtQ7(const ScrewChain& chain, const Pose& target, double q7,
+                   const Eigen::VectorXd& seed, std::vector<Eigen::VectorXd>& out) const;
 };
 
 } // namespace simox::ik
