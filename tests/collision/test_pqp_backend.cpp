@@ -186,6 +186,23 @@ TEST(PqpBackend, NodeDistanceBoundIsExactForParallelTriangles)
         VirtualRobot::VirtualRobotException);
 }
 
+TEST(PqpBackend, RootBoxOfABoxMeshIsTheBoxItself)
+{
+    // The box axes come from the triangles' area-weighted covariance, so the twelve triangles
+    // of a 30 x 10 x 50 box give its own axes (the covariance of the vertex list, where corners
+    // are repeated unevenly, tilted them and left 0 here). Two such boxes 33 mm apart along x
+    // have facing faces 3 mm apart, and the roots' bound says exactly that.
+    const auto backend = std::make_shared<PqpBackend>();
+    const auto model =
+        backend->createModel(geometry::tessellate(geometry::Box{30.0f, 10.0f, 50.0f}));
+    Eigen::Isometry3d beside = Eigen::Isometry3d::Identity();
+    beside.translation() = Eigen::Vector3d(33.0, 0.0, 0.0);
+    const pqp::NodeBoundCheck check =
+        pqp::checkNodeDistanceLowerBound(*model, 0, *model, 0, beside);
+    EXPECT_NEAR(check.exact, 3.0, 1e-9);
+    EXPECT_NEAR(check.lowerBound, 3.0, 1e-6);
+}
+
 TEST(PqpBackend, NodeDistanceBoundNeverExceedsTheDistanceOfTheNodesTriangles)
 {
     // The search prunes a node pair when this bound reaches the best distance so far: a bound

@@ -19,7 +19,35 @@ struct Builder
     std::vector<std::int32_t> order; // triangle indices, partitioned in place while building
     std::vector<ObbNode>& nodes;
 
-    void fitBox(ObbNode& node, std::size_t begin, std::size_t end) const
+    /// Second moments of the triangles' surfaces about their area-weighted centroid: a
+    /// triangle (p, q, r) of area A and centroid m contributes A / 12 (9 m m^T + p p^T + q q^T
+    /// + r r^T) about the origin.
+    Eigen::Matrix3d surfaceCovariance(std::size_t begin, std::size_t end) const
+    {
+        double area = 0.0;
+        Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+        Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+        // Relative to one vertex, so that far-off meshes do not lose precision.
+        const Eigen::Vector3d origin = triangles[order[begin]][0];
+        for (std::size_t i = begin; i < end; ++i)
+        {
+            const ObbTree::Triangle& t = triangles[order[i]];
+            const Eigen::Vector3d p = t[0] - origin, q = t[1] - origin, r = t[2] - origin;
+            const double a = 0.5 * (q - p).cross(r - p).norm();
+            const Eigen::Vector3d m = (p + q + r) / 3.0;
+            area += a;
+            moment += a * m;
+            second.noalias() += (a / 12.0) * (9.0 * m * m.transpose() + p * p.transpose() +
+                                              q * q.transpose() + r * r.transpose());
+        }
+        if (!(area > 0.0))
+            return Eigen::Matrix3d::Zero();
+        const Eigen::Vector3d mean = moment / area;
+        return second / area - mean * mean.transpose();
+    }
+
+    /// The covariance of the vertex list (for zero-area input).
+    Eigen::Matrix3d vertexCovariance(std::size_t begin, std::size_t end) const
     {
         const double count = 3.0 * static_cast<double>(end - begin);
         Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -34,6 +62,16 @@ struct Builder
                 const Eigen::Vector3d d = v - mean;
                 covariance.noalias() += d * d.transpose();
             }
+        return covariance / count;
+    }
+
+    void fitBox(ObbNode& node, std::size_t begin, std::size_t end) const
+    {
+        // The covariance of the triangles' surface (area weighted), not of their vertex list:
+        // vertices shared by many triangles would pull the axes off a box's edges.
+        Eigen::Matrix3d covariance = surfaceCovariance(begin, end);
+        if (!(covariance.allFinite() && covariance.trace() > 0.0))
+            covariance = vertexCovariance(begin, end);
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
         solver.computeDirect(covariance);
         Eigen::Matrix3d axes;

@@ -37,9 +37,10 @@ struct ObbTree : CollisionModel
     std::vector<ObbNode> nodes;      ///< nodes[0] is the root (when not empty)
 };
 
-/// Builds the tree top-down: each box from the covariance of its vertices, its RSS from the box
-/// (radius the half thickness, rectangle shrunk as far as the sphere allows), split along the box's
-/// longest axis at the mean of the triangle centroids (median when the mean splits nothing off).
+/// Builds the tree top-down: each box from the area-weighted covariance of its triangles, its
+/// RSS from the box (radius the half thickness, rectangle shrunk as far as the sphere allows),
+/// split along the box's longest axis at the mean of the triangle centroids (median when the
+/// mean splits nothing off).
 ObbTree buildObbTree(const geometry::TriMesh& mesh);
 
 } // namespace simox::collision::pqp
