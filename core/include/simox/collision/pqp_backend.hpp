@@ -8,12 +8,12 @@ namespace simox::collision
 {
 
 /// The built-in backend `pqp`, after Gottschalk, Lin and Manocha (OBBTree, SIGGRAPH 1996) and
-/// Larsen et al. (fast distance queries, 1999): a flat tree of oriented boxes, one triangle per
-/// leaf, built top-down by splitting along the longest axis at the mean. Overlap: separating
-/// axis test per box pair, exact triangle test at the leaves. Distance: the same tree with
-/// box-distance lower bounds (face axes and approximate closest points) for pruning, nearer
-/// child pairs first, exact triangle distance at the leaves. Models are immutable, queries are
-/// const and lock free.
+/// Larsen et al. (fast distance queries, 1999): a flat tree of oriented boxes with rectangle
+/// swept spheres, one triangle per leaf, built top-down by splitting along the longest axis at
+/// the mean. Overlap: separating axis test per box pair, exact triangle test at the leaves.
+/// Distance: the overlap traversal first (intersecting triangles answer 0), then best-first
+/// branch and bound with box and RSS lower bounds, exact triangle distance at the leaves.
+/// Models are immutable, queries are const and lock free.
 class SIMOX_CORE_EXPORT PqpBackend : public CollisionBackend
 {
   public:
