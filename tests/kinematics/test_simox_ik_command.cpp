@@ -1,6 +1,6 @@
 // `simox ik` run as a user runs it: the agreed JSON keys, a solution that an independent FK pass
-// confirms, for the lm plugin and the built-in jacobian solver, and exit status 1 when the target
-// is out of reach.
+// confirms, for the lm and analytic plugins and the built-in jacobian solver, exit status 1 when
+// the target is out of reach, and the reason when the analytic solver has no closed form.
 #include "kinematics_test_support.hpp"
 #include "tool_run.hpp"
 
@@ -49,7 +49,7 @@ TEST(SimoxIkCommand, SolutionsReachTheTargetByFk)
     reference << 0.4, -0.3, 0.2, -2.0, 0.3, 1.6, 0.5;
     group.setValues(*m, data, reference);
     const Pose target = data.globalPose(set->tcp);
-    for (const std::string solver : {"lm", "jacobian"})
+    for (const std::string solver : {"lm", "jacobian", "analytic"})
     {
         const ToolRun run = simoxIk(file + " --rns Arm --target " + targetArgument(target) +
                                     " --solver " + solver + " --seed 5 --json");
@@ -81,6 +81,20 @@ TEST(SimoxIkCommand, SolutionsReachTheTargetByFk)
     const json j = json::parse(run.out);
     EXPECT_FALSE(j.at("success").get<bool>());
     EXPECT_GT(j.at("pos_error_mm").get<double>(), 4000.0);
+}
+
+TEST(SimoxIkCommand, AnalyticSolverSaysWhyAChainHasNoClosedForm)
+{
+    // The manual's 3-joint node-set example is neither UR type nor Panda type.
+    const std::string file = std::string(SIMOX_TEST_DATA_DIR) + "/manual/3_1_9_robot_node_sets.xml";
+    const ToolRun run = simoxIk(file + " --rns my_kinematic_chain --target 100 0 100 1 0 0 0 --solver analytic --json");
+    EXPECT_EQ(run.status, 1) << run.out;
+    const json j = json::parse(run.out);
+    EXPECT_FALSE(j.at("success").get<bool>());
+    const std::string message = j.at("message").get<std::string>();
+    EXPECT_NE(message.find("no closed form"), std::string::npos) << message;
+    EXPECT_NE(message.find("ur-type"), std::string::npos) << message;
+    EXPECT_NE(message.find("panda-type"), std::string::npos) << message;
 }
 
 } // namespace

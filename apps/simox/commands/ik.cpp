@@ -155,7 +155,8 @@ int runIk(int argc, char** argv)
                                     {"time_us", timeUs},
                                     {"solver", solverName},
                                     {"iterations", result.iterations},
-                                    {"attempts", result.attempts}}
+                                    {"attempts", result.attempts},
+                                    {"message", result.message}}
                          .dump(2)
                   << '\n';
     }
@@ -165,6 +166,8 @@ int runIk(int argc, char** argv)
                   << " iterations, " << result.attempts << " attempts, " << timeUs << " us)\n"
                   << "position error " << result.positionError << " mm, orientation error "
                   << result.orientationError << " rad\n";
+        if (!result.message.empty())
+            std::cout << result.message << '\n';
         for (Eigen::Index i = 0; i < result.q.size(); ++i)
             std::cout << "  " << model.node(set->nodes[static_cast<std::size_t>(i)]).name << " = " << result.q[i] << '\n';
     }
