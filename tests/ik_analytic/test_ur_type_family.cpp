@@ -86,7 +86,7 @@ TEST(UrTypeFamily, PandaDoesNotMatch)
 {
     SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("robots/panda.xml"));
     const ScrewChain chain = BenchArm(benchFile("robots/panda.xml")).screwChain();
-    EXPECT_EQ(UrTypeFamily().mismatch(chain), "6 joints expected, got 7");
+    EXPECT_EQ(UrTypeFamily().mismatch(chain), "expected 6 revolute joints, got 7");
 }
 
 TEST(UrTypeFamily, ChainsOutsideTheFamilySayWhy)

@@ -106,7 +106,7 @@ std::string UrTypeFamily::description() const
 std::string UrTypeFamily::mismatch(const ScrewChain& chain, double tolerance) const
 {
     if (chain.dof() != 6)
-        return "6 joints expected, got " + std::to_string(chain.dof());
+        return "expected 6 revolute joints, got " + std::to_string(chain.dof());
     const auto& a = chain.axes;
     const auto& p = chain.points;
     for (std::size_t i : {1u, 2u})
