@@ -26,6 +26,11 @@ option(SIMOX_BUILD_APPS "Build the simox command line tool" ON)
 if(SIMOX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's -Wmaybe-uninitialized is unreliable under -fsanitize=address (GCC's manual says so):
+  # with -O1 it reports libstdc++'s own std::regex/std::function internals. Other builds keep it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   # Known third-party findings, suppressed by hooks compiled into each executable.
   set(SIMOX_SANITIZER_DEFAULTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizers/sanitizer_defaults.cpp)
   add_compile_definitions(SIMOX_ASAN_SUPPRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizers/asan.supp")

@@ -131,7 +131,8 @@ TEST(SimoxFk, ValuesAreClampedToTheLimits)
     // Joint2 is limited to 120 deg: 150 deg clamps (demo_expected.json "clamp_Joint2_150").
     const ToolRun run = simox("fk " + demoArm() + " --set Joint2=2.617993878 --json");
     ASSERT_EQ(run.status, 0) << run.err;
-    for (const json& node : json::parse(run.out).at("nodes"))
+    const json report = json::parse(run.out); // a named object: a temporary would die before the loop
+    for (const json& node : report.at("nodes"))
     {
         if (node.at("name") == "Joint2")
         {

@@ -1,7 +1,7 @@
 # The SDK as a third party uses it: install Simox into a fresh prefix, build sdk/examples and a
 # small program against it with plain CMake, select the example plugins in a config file and
 # run a query through each.
-#   cmake -DSIMOX_SOURCE_DIR=... -DSIMOX_BINARY_DIR=... -DWORK_DIR=... [-DGENERATOR=Ninja] -P sdk_out_of_tree.cmake
+#   cmake -DSIMOX_SOURCE_DIR=... -DSIMOX_BINARY_DIR=... -DWORK_DIR=... [-DGENERATOR=Ninja] [-DSANITIZE=ON] -P sdk_out_of_tree.cmake
 foreach(variable SIMOX_SOURCE_DIR SIMOX_BINARY_DIR WORK_DIR)
   if(NOT ${variable})
     message(FATAL_ERROR "${variable} is required")
@@ -35,6 +35,12 @@ foreach(installed bin/simox lib/cmake/Simox/SimoxConfig.cmake lib/cmake/Simox/Si
 endforeach()
 
 set(configure_options -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
+if(SANITIZE)
+  # Consumers of a sanitized Simox must load the sanitizer runtime first: build them with it too.
+  list(APPEND configure_options "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined"
+       "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+       "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined")
+endif()
 run(${CMAKE_COMMAND} -S ${SIMOX_SOURCE_DIR}/sdk/examples -B ${WORK_DIR}/examples ${configure_options})
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/examples -j2)
 run(${CMAKE_COMMAND} -S ${SIMOX_SOURCE_DIR}/tests/plugins/sdk_consumer -B ${WORK_DIR}/consumer ${configure_options})

@@ -340,7 +340,13 @@ SoSeparator* toSceneGraph(const viz::DrawList& content)
         }
         auto found = shared.find(item.mesh.get());
         if (found == shared.end())
+        {
             found = shared.emplace(item.mesh.get(), buildMesh(*item.mesh)).first;
+            // Held while the graph is built; released below, which deletes the nodes no item
+            // took (a mesh's materials when every item that shows it has its own colour).
+            found->second.geometry->ref();
+            found->second.materials->ref();
+        }
         root->addChild(meshItem(item, found->second));
     }
     for (const viz::FrameItem& frame : content.frames)
@@ -349,6 +355,11 @@ SoSeparator* toSceneGraph(const viz::DrawList& content)
         root->addChild(pointItem(point));
     for (const viz::LineItem& line : content.lines)
         root->addChild(lineItem(line));
+    for (auto& entry : shared)
+    {
+        entry.second.geometry->unref();
+        entry.second.materials->unref();
+    }
     root->unrefNoDelete(); // the caller owns it, refcount 0 as Coin hands out new nodes
     return root;
 }
