@@ -114,7 +114,10 @@ std::shared_ptr<HeadlessDisplay> HeadlessDisplay::acquire(double timeoutSeconds)
     ::fcntl(numberPipe[0], F_SETFD, FD_CLOEXEC);
     const std::string fdText = std::to_string(numberPipe[1]);
     const std::string script = "\"$0\" -displayfd \"$1\" -screen 0 1920x1080x24 -nolisten tcp -noreset "
-                               "</dev/null >/dev/null 2>&1 & x=$!; eval \"exec $1>&-\"; read _; kill $x; wait $x";
+                               "</dev/null >/dev/null 2>&1 & x=$!; eval \"exec $1>&-\"; read _; kill $x; "
+                               // An Xvfb that ignores SIGTERM (seen while it was still starting
+                               // on a loaded machine) gets SIGKILL after 2 s, so nothing waits forever.
+                               "(sleep 2; kill -9 $x) 2>/dev/null & k=$!; wait $x; kill $k 2>/dev/null";
     const char* argv[] = {"/bin/sh", "-c", script.c_str(), xvfb.c_str(), fdText.c_str(), nullptr};
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);

@@ -19,7 +19,7 @@ class SIMOX_CORE_EXPORT HeadlessDisplay
   public:
     /// Throws VirtualRobotException saying why no display can be had (no $DISPLAY and no Xvfb
     /// installed, or Xvfb failed to start within `timeoutSeconds`).
-    static std::shared_ptr<HeadlessDisplay> acquire(double timeoutSeconds = 10.0);
+    static std::shared_ptr<HeadlessDisplay> acquire(double timeoutSeconds = 30.0);
 
     ~HeadlessDisplay();
     HeadlessDisplay(const HeadlessDisplay&) = delete;
