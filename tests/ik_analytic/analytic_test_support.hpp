@@ -9,6 +9,8 @@
 
 #include <VirtualRobot/XML/RobotIO.h>
 
+#include "shared_data.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -21,18 +23,8 @@
 namespace simox::test
 {
 
-/// GTEST_SKIP()s the calling test when `file` is missing (the shared folder is optional).
-#define SIMOX_ANALYTIC_SKIP_IF_MISSING(file)                                                       \
-    do                                                                                             \
-    {                                                                                              \
-        if (!std::filesystem::exists(file))                                                        \
-            GTEST_SKIP() << "missing " << (file) << " (../shared not available)";                  \
-    } while (false)
-
-inline std::string benchFile(const std::string& relative)
-{
-    return std::string(SIMOX_SHARED_DIR) + "/bench/" + relative;
-}
+/// A file of ../shared/bench; tests skip when it is missing with SIMOX_REQUIRE_SHARED("bench/...").
+inline std::string benchFile(const std::string& relative) { return sharedPath("bench/" + relative).string(); }
 
 /// A bench robot (robots/panda.xml, robots/ur5.xml) with its "Arm" node set, ready to make
 /// IkProblems from.

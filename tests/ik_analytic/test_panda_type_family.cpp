@@ -60,7 +60,7 @@ class PandaTypeFamilyTest : public ::testing::Test
   protected:
     void SetUp() override
     {
-        SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("robots/panda.xml"));
+        SIMOX_REQUIRE_SHARED("bench/robots/panda.xml");
         arm = std::make_unique<BenchArm>(benchFile("robots/panda.xml"));
         chain = arm->screwChain();
     }
@@ -83,7 +83,7 @@ TEST_F(PandaTypeFamilyTest, PandaMatches)
 
 TEST(PandaTypeFamily, Ur5DoesNotMatch)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("robots/ur5.xml"));
+    SIMOX_REQUIRE_SHARED("bench/robots/ur5.xml");
     const ScrewChain ur5 = BenchArm(benchFile("robots/ur5.xml")).screwChain();
     EXPECT_EQ(PandaTypeFamily().mismatch(ur5), "expected 7 revolute joints, got 6");
 }
@@ -193,7 +193,7 @@ TEST_F(PandaTypeFamilyTest, ElbowPlaneAndRightAnglesAreNotNeeded)
 
 TEST_F(PandaTypeFamilyTest, SolverMeetsTheBenchQueries)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("queries/ik_panda.csv"));
+    SIMOX_REQUIRE_SHARED("bench/queries/ik_panda.csv");
     const auto queries = simox::test::readBenchIkQueries(benchFile("queries/ik_panda.csv"), 7);
     ASSERT_EQ(queries.size(), 10000u);
     const simox::ik::AnalyticIkSolver solver;
@@ -219,7 +219,7 @@ TEST_F(PandaTypeFamilyTest, SolverMeetsTheBenchQueries)
 
 TEST_F(PandaTypeFamilyTest, SweepLeavesTheSeedsQ7OnlyWhenNoSolutionThereFitsTheLimits)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("queries/ik_panda.csv"));
+    SIMOX_REQUIRE_SHARED("bench/queries/ik_panda.csv");
     const auto queries = simox::test::readBenchIkQueries(benchFile("queries/ik_panda.csv"), 7, 50);
     const simox::ik::AnalyticIkSolver solver;
     int swept = 0;
@@ -260,7 +260,7 @@ TEST_F(PandaTypeFamilyTest, SweepRefinesWithinANarrowQ7Range)
     // q7 limited to the reference's value +- 0.2 rad, the seed's q7 near one end: the first
     // passes' offsets (0.5, 0.25 rad) leave the range on both sides, finer ones find the
     // reference's neighbourhood, where solutions fit.
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("queries/ik_panda.csv"));
+    SIMOX_REQUIRE_SHARED("bench/queries/ik_panda.csv");
     const auto queries = simox::test::readBenchIkQueries(benchFile("queries/ik_panda.csv"), 7, 10);
     const simox::ik::AnalyticIkSolver solver;
     for (std::size_t i = 0; i < queries.size(); ++i)

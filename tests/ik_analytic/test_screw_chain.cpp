@@ -31,20 +31,20 @@ void expectForwardMatchesEngine(const std::string& xml)
 
 TEST(ScrewChain, PandaMatchesEngineForwardKinematics)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("robots/panda.xml"));
+    SIMOX_REQUIRE_SHARED("bench/robots/panda.xml");
     expectForwardMatchesEngine(benchFile("robots/panda.xml"));
 }
 
 TEST(ScrewChain, Ur5MatchesEngineForwardKinematics)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("robots/ur5.xml"));
+    SIMOX_REQUIRE_SHARED("bench/robots/ur5.xml");
     expectForwardMatchesEngine(benchFile("robots/ur5.xml"));
 }
 
 TEST(ScrewChain, Ur5HomeIsTheDatasheetPose)
 {
     // bench README: UR5 at zero puts tool0 at (-817.25, -191.45, -5.491) mm.
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("robots/ur5.xml"));
+    SIMOX_REQUIRE_SHARED("bench/robots/ur5.xml");
     const simox::ik::ScrewChain chain = BenchArm(benchFile("robots/ur5.xml")).screwChain();
     EXPECT_LT((chain.home.translation() - Eigen::Vector3d(-817.25, -191.45, -5.491)).norm(), 1e-3);
 }
@@ -68,7 +68,7 @@ TEST(ScrewChain, FitIntoLimitsShiftsByFullTurnsTowardsTheSeed)
 
 TEST(ScrewChain, NonSerialOrderIsAClearError)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("robots/ur5.xml"));
+    SIMOX_REQUIRE_SHARED("bench/robots/ur5.xml");
     const BenchArm arm(benchFile("robots/ur5.xml"));
     simox::ik::IkProblem p = arm.problem(simox::Pose::Identity(), Eigen::VectorXd::Zero(6));
     std::swap(p.jointNodes[1], p.jointNodes[2]);

@@ -73,7 +73,7 @@ ScrewChain tilted(ScrewChain chain, std::size_t joint, double angle)
 
 TEST(UrTypeFamily, Ur5Matches)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile(kUr5));
+    SIMOX_REQUIRE_SHARED("bench/" + std::string(kUr5));
     const ScrewChain chain = BenchArm(benchFile(kUr5)).screwChain();
     EXPECT_EQ(UrTypeFamily().mismatch(chain), "");
     const simox::ik::AnalyticIkSolver solver;
@@ -84,14 +84,14 @@ TEST(UrTypeFamily, Ur5Matches)
 
 TEST(UrTypeFamily, PandaDoesNotMatch)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile("robots/panda.xml"));
+    SIMOX_REQUIRE_SHARED("bench/robots/panda.xml");
     const ScrewChain chain = BenchArm(benchFile("robots/panda.xml")).screwChain();
     EXPECT_EQ(UrTypeFamily().mismatch(chain), "expected 6 revolute joints, got 7");
 }
 
 TEST(UrTypeFamily, ChainsOutsideTheFamilySayWhy)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile(kUr5));
+    SIMOX_REQUIRE_SHARED("bench/" + std::string(kUr5));
     const ScrewChain ur5 = BenchArm(benchFile(kUr5)).screwChain();
     const UrTypeFamily family;
     EXPECT_EQ(family.mismatch(tilted(ur5, 2, 0.3)), "axes 2 and 3 are not parallel (0.3 rad)");
@@ -122,7 +122,7 @@ TEST(UrTypeFamily, ChainsOutsideTheFamilySayWhy)
 
 TEST(UrTypeFamily, RoundTripsReproduceThePoseAndContainTheOriginal)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile(kUr5));
+    SIMOX_REQUIRE_SHARED("bench/" + std::string(kUr5));
     const BenchArm arm(benchFile(kUr5));
     const ScrewChain chain = arm.screwChain();
     std::mt19937_64 random(61);
@@ -158,7 +158,7 @@ TEST(UrTypeFamily, RoundTripsReproduceThePoseAndContainTheOriginal)
 
 TEST(UrTypeFamily, GenericConfigurationHasEightDistinctSolutions)
 {
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile(kUr5));
+    SIMOX_REQUIRE_SHARED("bench/" + std::string(kUr5));
     const BenchArm arm(benchFile(kUr5));
     const ScrewChain chain = arm.screwChain();
     Eigen::VectorXd q(6);
@@ -180,7 +180,7 @@ TEST(UrTypeFamily, GenericConfigurationHasEightDistinctSolutions)
 TEST(UrTypeFamily, BenchQueriesThroughTheAnalyticSolver)
 {
     const std::string csv = benchFile("queries/ik_ur5.csv");
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(csv);
+    SIMOX_REQUIRE_SHARED("bench/queries/ik_ur5.csv");
     const BenchArm arm(benchFile(kUr5));
     const std::vector<simox::test::BenchIkQuery> queries = simox::test::readBenchIkQueries(csv, 6);
     ASSERT_EQ(queries.size(), 10000u);
@@ -213,7 +213,7 @@ TEST(UrTypeFamily, WristSingularityGivesAVerifiedSolution)
 {
     // q5 = 0 or pi puts axis 6 along axes 2-4: axes 2, 3, 4, 6 form a planar arm with one free
     // joint. q6 takes the seed's value when the arm then reaches, else a value that it reaches.
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile(kUr5));
+    SIMOX_REQUIRE_SHARED("bench/" + std::string(kUr5));
     const BenchArm arm(benchFile(kUr5));
     const ScrewChain chain = arm.screwChain();
     const simox::ik::AnalyticIkSolver solver;
@@ -255,7 +255,7 @@ TEST(UrTypeFamily, WristPointOnAxis1IsACleanFailureOnTheUr5)
 {
     // The UR5's shoulder offset keeps the wrist point 109.15 mm (d4) from axis 1 at best: a
     // target that puts it on the axis is out of reach.
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile(kUr5));
+    SIMOX_REQUIRE_SHARED("bench/" + std::string(kUr5));
     const BenchArm arm(benchFile(kUr5));
     const ScrewChain chain = arm.screwChain();
     Eigen::VectorXd q(6);
@@ -275,7 +275,7 @@ TEST(UrTypeFamily, WristPointOnAxis1TakesTheSeedsQ1WithoutShoulderOffset)
 {
     // The UR5 with axes 2-6 shifted along axis 2 so that the shoulder offset vanishes: the
     // wrist point can reach axis 1, and there q1 is free.
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile(kUr5));
+    SIMOX_REQUIRE_SHARED("bench/" + std::string(kUr5));
     ScrewChain chain = BenchArm(benchFile(kUr5)).screwChain();
     const Eigen::Vector3d h = chain.axes[1], h1 = chain.axes[0];
     const double offset = h.dot(chain.points[5] - chain.points[0]);
@@ -320,7 +320,7 @@ TEST(UrTypeFamily, ShoulderDoubleRootGivesVerifiedSolutions)
 {
     // The wrist point at exactly the shoulder offset from axis 1 (straight above the shoulder
     // in the arm's plane): both q1 branches merge, q1 from a double root.
-    SIMOX_ANALYTIC_SKIP_IF_MISSING(benchFile(kUr5));
+    SIMOX_REQUIRE_SHARED("bench/" + std::string(kUr5));
     const BenchArm arm(benchFile(kUr5));
     const ScrewChain chain = arm.screwChain();
     Eigen::VectorXd q(6);
