@@ -4,6 +4,7 @@ simox_add_test(test_geometry SOURCES
   test_convex_hull.cpp
   test_mass_properties.cpp
   test_mesh_operations.cpp
+  test_mesh_post_processing.cpp
   test_primitives.cpp)
 
 # Plugins linked directly as ordinary libraries (and also loaded through the registry).

@@ -1,3 +1,5 @@
+#include "mesh_test_support.hpp"
+
 #include <simox/geometry/bounding_box.hpp>
 #include <simox/geometry/mesh_operations.hpp>
 #include <simox/geometry/primitives.hpp>
@@ -8,23 +10,7 @@
 
 using namespace simox::geometry;
 
-namespace
-{
-/// A cube as 12 separate triangles (36 vertices), as an STL file stores it.
-TriMesh triangleSoupCube()
-{
-    const TriMesh cube = tessellate(Box{2, 2, 2});
-    TriMesh soup;
-    for (const auto& t : cube.triangles)
-    {
-        const auto first = static_cast<std::uint32_t>(soup.vertices.size());
-        for (std::uint32_t i : t)
-            soup.vertices.push_back(cube.vertices[i]);
-        soup.triangles.push_back({first, first + 1, first + 2});
-    }
-    return soup;
-}
-} // namespace
+using simox::test::triangleSoupCube;
 
 TEST(MeshOperations, WeldingASoupCubeGivesEightVertices)
 {

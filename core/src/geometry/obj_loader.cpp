@@ -1,7 +1,7 @@
 #include "read_file.hpp"
 #include "text_scanner.hpp"
 
-#include <simox/geometry/mesh_operations.hpp>
+#include <simox/geometry/mesh_post_processing.hpp>
 #include <simox/geometry/obj_loader.hpp>
 
 #include <VirtualRobot/VirtualRobotException.h>
@@ -206,12 +206,7 @@ MeshLoadResult ObjLoader::load(const std::filesystem::path& path, const MeshLoad
         mesh.triangleMaterial.clear();
     if (mesh.triangles.empty())
         throw VirtualRobot::VirtualRobotException(path.string() + ": OBJ file has no faces");
-    if (options.weldVertices)
-        weldVertices(mesh);
-    scaleInPlace(mesh, static_cast<float>(kUnitScale));
-    validate(mesh, path.string());
-    if (options.computeNormals)
-        computeFaceNormals(mesh);
+    finishLoadedMesh(mesh, kUnitScale, options, path.string());
     return result;
 }
 

@@ -6,6 +6,7 @@ target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/mesh_loader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_loader_set.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_operations.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_post_processing.cpp
   ${CMAKE_CURRENT_LIST_DIR}/obj_loader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/primitives.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stl_loader.cpp)

@@ -1,7 +1,7 @@
 #include "read_file.hpp"
 #include "text_scanner.hpp"
 
-#include <simox/geometry/mesh_operations.hpp>
+#include <simox/geometry/mesh_post_processing.hpp>
 #include <simox/geometry/stl_loader.hpp>
 
 #include <VirtualRobot/VirtualRobotException.h>
@@ -220,13 +220,7 @@ MeshLoadResult StlLoader::load(const std::filesystem::path& path, const MeshLoad
         result.format = "stl-ascii";
         readAscii(path, data, result.mesh);
     }
-    // Weld before scaling: coincident corners are bit-identical in the file's own numbers.
-    if (options.weldVertices)
-        weldVertices(result.mesh);
-    scaleInPlace(result.mesh, static_cast<float>(kUnitScale));
-    validate(result.mesh, path.string());
-    if (options.computeNormals)
-        computeFaceNormals(result.mesh);
+    finishLoadedMesh(result.mesh, kUnitScale, options, path.string());
     return result;
 }
 

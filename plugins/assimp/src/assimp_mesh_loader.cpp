@@ -1,4 +1,4 @@
-#include <simox/geometry/mesh_operations.hpp>
+#include <simox/geometry/mesh_post_processing.hpp>
 #include <simox/geometry/obj_loader.hpp>
 #include <simox/geometry/stl_loader.hpp>
 #include <simox/plugins/assimp/assimp_mesh_loader.hpp>
@@ -189,12 +189,7 @@ geometry::MeshLoadResult AssimpMeshLoader::load(const std::filesystem::path& pat
     if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
         result.warnings.push_back({path.string(), 0, "assimp marked the scene incomplete"});
 
-    geometry::validate(result.mesh, path.string());
-    if (options.weldVertices)
-        geometry::weldVertices(result.mesh);
-    geometry::scaleInPlace(result.mesh, static_cast<float>(kUnitScale));
-    if (options.computeNormals)
-        geometry::computeFaceNormals(result.mesh);
+    geometry::finishLoadedMesh(result.mesh, kUnitScale, options, path.string());
     return result;
 }
 

@@ -1,4 +1,4 @@
-#include <simox/geometry/mesh_operations.hpp>
+#include <simox/geometry/mesh_post_processing.hpp>
 #include <simox/plugins/coin/coin_mesh_loader.hpp>
 #include <simox/plugins/coin/coin_runtime.hpp>
 
@@ -234,12 +234,7 @@ geometry::MeshLoadResult CoinMeshLoader::load(const std::filesystem::path& path,
         for (const std::string& message : errors.debugMessages)
             result.warnings.push_back({path.string(), 0, "Coin: " + message});
     }
-    geometry::validate(result.mesh, path.string());
-    if (options.weldVertices)
-        geometry::weldVertices(result.mesh);
-    geometry::scaleInPlace(result.mesh, static_cast<float>(kUnitScale));
-    if (options.computeNormals)
-        geometry::computeFaceNormals(result.mesh);
+    geometry::finishLoadedMesh(result.mesh, kUnitScale, options, path.string());
     return result;
 }
 
