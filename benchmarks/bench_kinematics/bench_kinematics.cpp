@@ -10,6 +10,7 @@
 
 #include <simox/ik/ik_solver_plugin.hpp>
 #include <simox/ik/jacobian_ik_solver.hpp>
+#include <simox/ik/make_ik_problem.hpp>
 #include <simox/kinematics/jacobian.hpp>
 #include <simox/model/kinematics.hpp>
 #ifdef SIMOX_HAVE_IK_LM
@@ -347,17 +348,13 @@ int main(int argc, char** argv)
     });
 
     // IK through the plugin interface.
-    auto makeProblem = [&](const std::vector<double>& row, const simox::model::RobotData& start) {
-        simox::ik::IkProblem p;
-        p.dof = static_cast<std::size_t>(n);
-        p.lowerLimits = group.lo;
-        p.upperLimits = group.hi;
-        p.model = model.get();
-        p.data = &start;
-        p.jointNodes = set->nodes;
-        p.tcp = set->tcp;
-        p.target = simox::math::translation(Eigen::Vector3d(row[0], row[1], row[2])) *
-                   simox::math::rotation(Eigen::Quaterniond(row[3], row[4], row[5], row[6]).toRotationMatrix());
+    auto makeProblem = [&](const std::vector<double>& row, const simox::model::RobotData& start)
+    {
+        simox::ik::IkProblem p = simox::ik::makeIkProblem(
+            *model, start, *set,
+            simox::math::translation(Eigen::Vector3d(row[0], row[1], row[2])) *
+                simox::math::rotation(
+                    Eigen::Quaterniond(row[3], row[4], row[5], row[6]).toRotationMatrix()));
         p.seed = Eigen::Map<const Eigen::VectorXd>(row.data() + 7, n);
         p.positionTolerance = 0.1;
         p.orientationTolerance = 1e-3;

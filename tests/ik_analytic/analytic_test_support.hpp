@@ -3,6 +3,7 @@
 // the closed-form solver and its families.
 
 #include <simox/ik/ik_solver_plugin.hpp>
+#include <simox/ik/make_ik_problem.hpp>
 #include <simox/kinematics/jacobian.hpp>
 #include <simox/model/kinematics.hpp>
 #include <simox/plugins/ik_analytic/screw_chain.hpp>
@@ -52,15 +53,7 @@ struct BenchArm
     /// The problem of reaching `target` from `seed` with the bench's tolerances.
     ik::IkProblem problem(const Pose& target, const Eigen::VectorXd& seed) const
     {
-        ik::IkProblem p;
-        p.dof = static_cast<std::size_t>(group.size());
-        p.lowerLimits = group.lo;
-        p.upperLimits = group.hi;
-        p.model = model.get();
-        p.data = data.get();
-        p.jointNodes = group.nodes;
-        p.tcp = tcp;
-        p.target = target;
+        ik::IkProblem p = ik::makeIkProblem(*model, *data, group.nodes, tcp, target);
         p.seed = seed;
         p.positionTolerance = 0.1;
         p.orientationTolerance = 1e-3;

@@ -16,6 +16,7 @@
 
 #include <simox/ik/ik_chain.hpp>
 #include <simox/ik/jacobian_ik_solver.hpp>
+#include <simox/ik/make_ik_problem.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #ifdef SIMOX_HAVE_IK_LM
 #include <simox/plugins/ik_lm/lm_ik_solver.hpp>
@@ -218,16 +219,8 @@ RoundTrip roundTrips(const ik::IkSolverPlugin& solver, const std::string& file, 
     {
         model::RobotData data = start;
         group.setValues(*m, data, randomConfiguration(group, random));
-        ik::IkProblem problem;
-        problem.dof = static_cast<std::size_t>(group.size());
-        problem.lowerLimits = group.lo;
-        problem.upperLimits = group.hi;
-        problem.target = data.globalPose(set->tcp);
+        ik::IkProblem problem = ik::makeIkProblem(*m, start, *set, data.globalPose(set->tcp));
         problem.seed = randomConfiguration(group, random);
-        problem.model = m.get();
-        problem.data = &start;
-        problem.jointNodes = set->nodes;
-        problem.tcp = set->tcp;
         problem.positionTolerance = posTol;
         problem.orientationTolerance = rotTol;
         problem.maxIterations = 500 * (restarts + 1);

@@ -8,7 +8,8 @@
 #include <VirtualRobot/XML/RobotIO.h>
 
 #include <simox/ik/ik_solver_plugin.hpp>
-#include <simox/kinematics/jacobian.hpp>
+#include <simox/ik/make_ik_problem.hpp>
+#include <simox/math/pose.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 
 #include <nlohmann/json.hpp>
@@ -111,27 +112,18 @@ int runIk(int argc, char** argv)
     const model::NodeSetSpec* set = model.findNodeSet(setName);
     if (!set)
         throw UsageError("ik: the robot has no node set '" + setName + "'");
-    const kinematics::JointGroup group(model, set->nodes);
-
-    ik::IkProblem problem;
-    problem.dof = set->nodes.size();
-    problem.lowerLimits = group.lo;
-    problem.upperLimits = group.hi;
-    problem.model = &model;
-    problem.data = &robot->data();
-    problem.jointNodes = set->nodes;
-    problem.tcp = set->tcp;
-    problem.target = math::translation(Eigen::Vector3d(target[0], target[1], target[2])) *
-                     math::rotation(rotation.normalized().toRotationMatrix());
     // Targets are in the base frame; the engine's poses are global.
-    problem.target = robot->data().basePose * problem.target;
-    group.getValues(robot->data(), problem.seed);
+    const Pose targetInBase = math::translation(Eigen::Vector3d(target[0], target[1], target[2])) *
+                              math::rotation(rotation.normalized().toRotationMatrix());
+    ik::IkProblem problem =
+        ik::makeIkProblem(model, robot->data(), *set, robot->data().basePose * targetInBase);
     if (seed > 0)
     {
         std::mt19937_64 random(static_cast<std::uint64_t>(seed));
         std::uniform_real_distribution<double> unit(0.0, 1.0);
-        for (Eigen::Index i = 0; i < group.size(); ++i)
-            problem.seed[i] = group.lo[i] + (group.hi[i] - group.lo[i]) * unit(random);
+        for (Eigen::Index i = 0; i < problem.seed.size(); ++i)
+            problem.seed[i] = problem.lowerLimits[i] +
+                              (problem.upperLimits[i] - problem.lowerLimits[i]) * unit(random);
     }
     problem.positionTolerance = posTol;
     problem.orientationTolerance = rotTol;

@@ -77,25 +77,16 @@ void IkChain::jacobian(Eigen::MatrixXd& out)
         const Pose minus = problem_.forwardKinematics(q);
         q[i] = q_[i];
         out.col(i).head<3>() = (plus.translation() - minus.translation()) / (2.0 * h);
-        const Eigen::AngleAxisd w(Eigen::Matrix3d(plus.linear() * minus.linear().transpose()));
-        out.col(i).tail<3>() = w.axis() * w.angle() / (2.0 * h);
+        out.col(i).tail<3>() =
+            math::rotationVector(plus.linear() * minus.linear().transpose()) / (2.0 * h);
     }
 }
 
 void IkChain::clampToLimits(Eigen::VectorXd& q) const
 {
     for (Eigen::Index i = 0; i < dof(); ++i)
-    {
-        const double lo = problem_.lowerLimits[i], hi = problem_.upperLimits[i];
-        if (wraps_[static_cast<std::size_t>(i)])
-        {
-            if (q[i] < lo)
-                q[i] += 2.0 * M_PI * std::ceil((lo - q[i]) / (2.0 * M_PI));
-            else if (q[i] > hi)
-                q[i] -= 2.0 * M_PI * std::ceil((q[i] - hi) / (2.0 * M_PI));
-        }
-        q[i] = std::clamp(q[i], lo, hi);
-    }
+        q[i] = model::limitJointValue(q[i], problem_.lowerLimits[i], problem_.upperLimits[i],
+                                      wraps_[static_cast<std::size_t>(i)]);
 }
 
 void verifySolution(const IkProblem& problem, const Eigen::VectorXd& q, IkResult& result)

@@ -1,3 +1,4 @@
+#include "../model/argument_checks.hpp"
 #include "../model/sin_cos.hpp"
 
 #include <simox/kinematics/jacobian.hpp>
@@ -149,8 +150,7 @@ JointGroup::JointGroup(const model::RobotModel& model, std::vector<NodeIndex> gr
         const auto k = static_cast<Eigen::Index>(i);
         lo[k] = node.joint.limits.lo;
         hi[k] = node.joint.limits.hi;
-        wraps[i] = node.joint.type == model::JointType::Revolute &&
-                   (node.joint.limits.limitless || hi[k] - lo[k] >= 2.0 * M_PI - 1e-9);
+        wraps[i] = model::coversFullTurn(node.joint);
         if (!node.joint.propagations.empty())
             hasPropagation = true;
         movable.push_back(nodes[i]);
@@ -180,9 +180,10 @@ void JointGroup::getValues(const model::RobotData& data, Eigen::VectorXd& out) c
 void JointGroup::setValues(const model::RobotModel& model, model::RobotData& data,
                            const Eigen::VectorXd& values) const
 {
-    THROW_VR_EXCEPTION_IF(values.size() != size(), "JointGroup::setValues: expected " +
-                                                       std::to_string(size()) + " values, got " +
-                                                       std::to_string(values.size()));
+    model::detail::checkArgumentSize("JointGroup::setValues", "values", values.size(), size());
+    model::detail::checkArgumentSize("JointGroup::setValues", "data.q", data.q.size(), model.nq());
+    model::detail::checkArgumentSize("JointGroup::setValues", "data.globalPoses",
+                                     data.globalPoses.size(), model.numberOfNodes());
     if (hasPropagation)
     {
         model::setJointValues(model, data, nodes, values);
@@ -205,20 +206,9 @@ void JointGroup::setValues(const model::RobotModel& model, model::RobotData& dat
 void JointGroup::clampToLimits(Eigen::VectorXd& values) const
 {
     for (Eigen::Index i = 0; i < size(); ++i)
-    {
-        if (qIndex[static_cast<std::size_t>(i)] == model::kNoIndex)
-            continue;
-        double& v = values[i];
-        if (wraps[static_cast<std::size_t>(i)])
-        {
-            const double span = 2.0 * M_PI;
-            if (v < lo[i])
-                v += span * std::ceil((lo[i] - v) / span);
-            else if (v > hi[i])
-                v -= span * std::ceil((v - hi[i]) / span);
-        }
-        v = std::clamp(v, lo[i], hi[i]);
-    }
+        if (qIndex[static_cast<std::size_t>(i)] != model::kNoIndex)
+            values[i] =
+                model::limitJointValue(values[i], lo[i], hi[i], wraps[static_cast<std::size_t>(i)]);
 }
 
 bool JointGroup::withinLimits(const Eigen::VectorXd& values, double tolerance) const
@@ -227,15 +217,11 @@ bool JointGroup::withinLimits(const Eigen::VectorXd& values, double tolerance) c
     {
         if (qIndex[static_cast<std::size_t>(i)] == model::kNoIndex)
             continue;
+        const double lower = lo[i] - tolerance, upper = hi[i] + tolerance;
         double v = values[i];
         if (wraps[static_cast<std::size_t>(i)])
-        {
-            while (v < lo[i] - tolerance)
-                v += 2.0 * M_PI;
-            while (v > hi[i] + tolerance)
-                v -= 2.0 * M_PI;
-        }
-        if (v < lo[i] - tolerance || v > hi[i] + tolerance)
+            v = model::wrapTowardsLimits(v, lower, upper);
+        if (!(v >= lower && v <= upper))
             return false;
     }
     return true;
@@ -261,11 +247,28 @@ inline void jointColumn(const model::Node& node, const Pose& nodePose, const Eig
     }
 }
 
+// What every Jacobian checks on entry: the data belongs to the model, the frame exists and the
+// output has the documented size.
+void checkJacobianArguments(const char* function, const model::RobotModel& model,
+                            const model::RobotData& data, const JointGroup& group, NodeIndex frame,
+                            Eigen::Index rows, const Eigen::Ref<Eigen::MatrixXd>& out)
+{
+    model::detail::checkArgumentSize(function, "data.globalPoses", data.globalPoses.size(),
+                                     model.numberOfNodes());
+    if (frame < 0 || static_cast<std::size_t>(frame) >= model.numberOfNodes())
+        throw Exception(std::string(function) + ": node index " + std::to_string(frame) +
+                        " out of range (the model has " + std::to_string(model.numberOfNodes()) +
+                        " nodes)");
+    model::detail::checkArgumentSize(function, "out.rows()", out.rows(), rows);
+    model::detail::checkArgumentSize(function, "out.cols()", out.cols(), group.size());
+}
+
 } // namespace
 
 void computeJacobian(const model::RobotModel& model, const model::RobotData& data, const JointGroup& group,
                      NodeIndex tcp, Eigen::Ref<Eigen::MatrixXd> out)
 {
+    checkJacobianArguments("computeJacobian", model, data, group, tcp, 6, out);
     const Eigen::Vector3d p = data.globalPose(tcp).translation();
     for (std::size_t i = 0; i < group.nodes.size(); ++i)
     {
@@ -283,6 +286,7 @@ void computeJacobian(const model::RobotModel& model, const model::RobotData& dat
 void computePointJacobian(const model::RobotModel& model, const model::RobotData& data, const JointGroup& group,
                           NodeIndex body, const Eigen::Vector3d& pointGlobal, Eigen::Ref<Eigen::MatrixXd> out)
 {
+    checkJacobianArguments("computePointJacobian", model, data, group, body, 3, out);
     Eigen::Vector3d unusedAngular;
     for (std::size_t i = 0; i < group.nodes.size(); ++i)
     {
@@ -301,6 +305,11 @@ void computeJacobian(const model::RobotModel& model, const model::RobotData& dat
                      const std::vector<JacobianTarget>& targets, JacobianWorkspace& workspace,
                      Eigen::MatrixXd& out, NodeIndex frame)
 {
+    if (frame != model::kNoIndex &&
+        (frame < 0 || static_cast<std::size_t>(frame) >= model.numberOfNodes()))
+        throw Exception("computeJacobian: frame node index " + std::to_string(frame) +
+                        " out of range (the model has " + std::to_string(model.numberOfNodes()) +
+                        " nodes)");
     Eigen::Index rows = 0;
     for (const JacobianTarget& t : targets)
         rows += selectedRowCount(t.selection);
@@ -333,8 +342,7 @@ Vector6d poseError(const Pose& current, const Pose& goal)
 {
     Vector6d e;
     e.head<3>() = goal.translation() - current.translation();
-    const Eigen::AngleAxisd aa(Eigen::Matrix3d(goal.linear() * current.linear().transpose()));
-    e.tail<3>() = aa.axis() * aa.angle();
+    e.tail<3>() = math::rotationVector(goal.linear() * current.linear().transpose());
     return e;
 }
 
@@ -346,13 +354,6 @@ void selectRows(const Vector6d& error, unsigned selection, Eigen::Ref<Eigen::Vec
             out[row++] = error[axis];
     if (selection & Orientation)
         out.segment<3>(row) = error.tail<3>();
-}
-
-double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
-{
-    // atan2 of |sin| and cos from the quaternion is accurate at both ends, unlike acos(trace).
-    const Eigen::Quaterniond q(Eigen::Matrix3d(a.transpose() * b));
-    return 2.0 * std::atan2(q.vec().norm(), std::abs(q.w()));
 }
 
 } // namespace simox::kinematics

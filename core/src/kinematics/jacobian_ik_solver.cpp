@@ -1,6 +1,6 @@
 #include <simox/ik/ik_chain.hpp>
 #include <simox/ik/jacobian_ik_solver.hpp>
-#include <simox/kinematics/jacobian.hpp>
+#include <simox/kinematics/differential_ik.hpp>
 
 #include <chrono>
 #include <random>
@@ -9,92 +9,76 @@ namespace simox::ik
 {
 namespace
 {
-constexpr double kMillimetresPerRadian = 100.0;
 
-double weightedError(const kinematics::Vector6d& e)
+// An IkChain (one TCP, all six rows: the solver's only goal) as the damped loop's chain.
+class ChainView final : public kinematics::DifferentialIkChain
 {
-    return e.head<3>().norm() + kMillimetresPerRadian * e.tail<3>().norm();
-}
+  public:
+    explicit ChainView(IkChain& chain) : chain_(chain) {}
+    void getValues(Eigen::VectorXd& q) const override { q = q_; }
+    void setValues(const Eigen::VectorXd& q) override
+    {
+        q_ = q;
+        chain_.setQ(q);
+    }
+    const Pose& pose(model::NodeIndex) const override { return chain_.pose(); }
+    void jacobian(const std::vector<kinematics::JacobianTarget>&, kinematics::JacobianWorkspace&,
+                  Eigen::MatrixXd& out) override
+    {
+        chain_.jacobian(out);
+    }
+    void clampToLimits(Eigen::VectorXd& q) const override { chain_.clampToLimits(q); }
+
+  private:
+    IkChain& chain_;
+    Eigen::VectorXd q_;
+};
+
 } // namespace
 
 IkResult JacobianIkSolver::doSolve(const IkProblem& problem) const
 {
     const auto start = std::chrono::steady_clock::now();
     IkChain chain(problem);
-    std::mt19937_64 random(problem.randomSeed);
-    kinematics::PseudoInverse inverse;
-    Eigen::MatrixXd J, Jinv;
-    Eigen::VectorXd q = chain.seed(), candidate, best = q;
-    chain.clampToLimits(q);
-    chain.setQ(q);
-    kinematics::Vector6d e = kinematics::poseError(chain.pose(), problem.target);
-    double error = weightedError(e), bestError = error;
-    double step = stepSize;
-    int sinceProgress = 0;
+    ChainView view(chain);
+    Eigen::VectorXd seed = chain.seed();
+    chain.clampToLimits(seed);
+    view.setValues(seed);
+
+    kinematics::DifferentialIkOptions options;
+    options.method = method;
+    options.stepSize = stepSize;
+    options.maxSteps = problem.maxIterations;
+    options.positionTolerance = problem.positionTolerance;
+    options.orientationTolerance = problem.orientationTolerance;
+    options.checkImprovements = true;
+    options.stallSteps = stallSteps;
+
     IkResult result;
-    result.attempts = 1;
-    const auto outOfTime = [&] {
-        return problem.timeBudgetUs > 0.0 &&
-               std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() >
-                   problem.timeBudgetUs;
+    std::mt19937_64 random(problem.randomSeed);
+    kinematics::DifferentialIkSearch search;
+    search.maxAttempts = problem.maxRestarts + 1;
+    search.maxTotalSteps = problem.maxIterations;
+    search.restart = [&](Eigen::VectorXd& q) { q = chain.randomConfiguration(random); };
+    search.accept = [&](const Eigen::VectorXd& q)
+    {
+        verifySolution(problem, q, result);
+        return result.success;
     };
-    for (result.iterations = 0; result.iterations < problem.maxIterations; ++result.iterations)
+    search.stop = [&]
     {
-        if (e.head<3>().norm() < problem.positionTolerance && e.tail<3>().norm() < problem.orientationTolerance)
-        {
-            verifySolution(problem, q, result);
-            if (result.success)
-                break;
-        }
-        bool stuck = sinceProgress >= stallSteps || step < stepSize / 64.0;
-        if (stuck || (result.success == false && e.head<3>().norm() < problem.positionTolerance &&
-                      e.tail<3>().norm() < problem.orientationTolerance))
-        {
-            if (result.attempts > problem.maxRestarts || outOfTime())
-                break;
-            ++result.attempts; // random restart
-            q = chain.randomConfiguration(random);
-            chain.setQ(q);
-            e = kinematics::poseError(chain.pose(), problem.target);
-            error = weightedError(e);
-            step = stepSize;
-            sinceProgress = 0;
-            continue;
-        }
-        chain.jacobian(J);
-        inverse.compute(J, method, 0.0, Jinv);
-        candidate = q + Jinv * (step * e);
-        chain.clampToLimits(candidate);
-        chain.setQ(candidate);
-        const kinematics::Vector6d next = kinematics::poseError(chain.pose(), problem.target);
-        const double nextError = weightedError(next);
-        if (!(nextError < error)) // backtrack: undo, halve the step
-        {
-            chain.setQ(q);
-            step *= 0.5;
-            ++sinceProgress;
-            continue;
-        }
-        sinceProgress = nextError < 0.999 * error ? 0 : sinceProgress + 1;
-        q = candidate;
-        e = next;
-        error = nextError;
-        step = std::min(stepSize, step * 2.0);
-        if (error < bestError)
-        {
-            bestError = error;
-            best = q;
-        }
-    }
-    if (!result.success)
-    {
-        verifySolution(problem, error <= bestError ? q : best, result);
-        result.message = result.success ? "converged" : "no solution within the iteration budget";
-    }
-    else
-    {
-        result.message = "converged";
-    }
+        return problem.timeBudgetUs > 0.0 &&
+               std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                       .count() > problem.timeBudgetUs;
+    };
+    kinematics::DifferentialIkWorkspace workspace;
+    const kinematics::DifferentialIkSearchResult found = kinematics::searchDifferentialIk(
+        view, {{problem.tcp, problem.target, kinematics::All}}, options, search, workspace);
+    if (!found.success)
+        verifySolution(problem, found.q, result);
+    result.iterations = found.steps;
+    result.attempts = found.attempts;
+    result.message = result.success ? "converged" : "no solution within the iteration budget";
     return result;
 }
 

@@ -69,11 +69,16 @@ Pose fromMatrix4f(const Eigen::Matrix4f& m)
 
 double rotationAngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
 {
-    const Eigen::Matrix3d r = a.transpose() * b;
-    const double c = std::clamp((r.trace() - 1.0) * 0.5, -1.0, 1.0);
-    // acos loses precision near 0; use the axis-angle magnitude from the skew part there.
-    const Eigen::Vector3d skew(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));
-    return std::atan2(0.5 * skew.norm(), c);
+    // atan2 of |sin| and cos (half angles, from the quaternion) is accurate at both ends, unlike
+    // acos of the trace.
+    const Eigen::Quaterniond q(Eigen::Matrix3d(a.transpose() * b));
+    return 2.0 * std::atan2(q.vec().norm(), std::abs(q.w()));
+}
+
+Eigen::Vector3d rotationVector(const Eigen::Matrix3d& rotation)
+{
+    const Eigen::AngleAxisd aa(rotation);
+    return aa.axis() * aa.angle();
 }
 
 } // namespace simox::math

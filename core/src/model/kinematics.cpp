@@ -1,3 +1,4 @@
+#include "argument_checks.hpp"
 #include "sin_cos.hpp"
 
 #include <simox/model/kinematics.hpp>
@@ -56,6 +57,14 @@ inline void composeGlobalPose(const Node& node, double q, const Pose& parentGlob
         out.translation() += out.linear() * (joint.axis * (q + joint.offset));
         return;
     }
+}
+
+// Every entry point checks that `data` belongs to a model of this size.
+inline void checkData(const char* function, const RobotModel& model, const RobotData& data)
+{
+    detail::checkArgumentSize(function, "data.q", data.q.size(), model.nq());
+    detail::checkArgumentSize(function, "data.globalPoses", data.globalPoses.size(),
+                              model.numberOfNodes());
 }
 
 inline const Pose& parentPose(const RobotModel& model, const RobotData& data, NodeIndex node)
@@ -129,12 +138,19 @@ Pose jointMotion(const Joint& joint, double q)
 
 void forwardKinematics(const RobotModel& model, RobotData& data)
 {
-    data.globalPoses.resize(model.numberOfNodes(), Pose::Identity());
+    detail::checkArgumentSize("forwardKinematics", "data.q", data.q.size(), model.nq());
+    if (data.globalPoses.empty()) // a new data: this call computes its poses for the first time
+        data.globalPoses.resize(model.numberOfNodes(), Pose::Identity());
+    detail::checkArgumentSize("forwardKinematics", "data.globalPoses", data.globalPoses.size(),
+                              model.numberOfNodes());
     updateRange(model, data, 0, static_cast<NodeIndex>(model.numberOfNodes()));
 }
 
 void updateSubtree(const RobotModel& model, RobotData& data, NodeIndex node)
 {
+    THROW_VR_EXCEPTION_IF(node < 0 || static_cast<std::size_t>(node) >= model.numberOfNodes(),
+                          "updateSubtree: node index " + std::to_string(node) + " out of range");
+    checkData("updateSubtree", model, data);
     updateRange(model, data, node, model.node(node).subtreeEnd);
 }
 
@@ -142,6 +158,7 @@ void setJointValue(const RobotModel& model, RobotData& data, NodeIndex node, dou
 {
     THROW_VR_EXCEPTION_IF(node < 0 || static_cast<std::size_t>(node) >= model.numberOfNodes(),
                           "setJointValue: node index " + std::to_string(node) + " out of range");
+    checkData("setJointValue", model, data);
     const Node& n = model.node(node);
     if (n.jointIndex == kNoIndex)
         return;
@@ -163,6 +180,7 @@ void setJointValues(const RobotModel& model, RobotData& data, const std::vector<
     THROW_VR_EXCEPTION_IF(static_cast<Eigen::Index>(nodes.size()) != values.size(),
                           "setJointValues: expected " + std::to_string(nodes.size()) +
                               " values, got " + std::to_string(values.size()));
+    checkData("setJointValues", model, data);
     // Everything is checked before anything is written, so a refused call changes nothing.
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {

@@ -42,30 +42,9 @@ double applyJointLimits(const Joint& joint, double value)
     if (joint.type == JointType::Fixed)
         return 0.0;
     const JointLimits& l = joint.limits;
-    if (!std::isfinite(value))
-        return std::isnan(value) ? (l.lo + l.hi) * 0.5 : (value > 0 ? l.hi : l.lo);
-    if (joint.type == JointType::Revolute && l.limitless)
-    {
-        constexpr double kTwoPi = 2.0 * M_PI;
-        if (value > l.hi)
-        {
-            value = std::fmod(value, kTwoPi);
-            while (value > l.hi)
-                value -= kTwoPi;
-        }
-        else if (value < l.lo)
-        {
-            value = std::fmod(value, kTwoPi);
-            while (value < l.lo)
-                value += kTwoPi;
-        }
-        return value;
-    }
-    if (value < l.lo)
-        return l.lo;
-    if (value > l.hi)
-        return l.hi;
-    return value;
+    if (std::isnan(value))
+        return (l.lo + l.hi) * 0.5;
+    return limitJointValue(value, l.lo, l.hi, joint.type == JointType::Revolute && l.limitless);
 }
 
 } // namespace simox::model

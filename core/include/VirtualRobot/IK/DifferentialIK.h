@@ -50,6 +50,11 @@ class SIMOX_CORE_EXPORT DifferentialIK : public JacobiProvider
     void checkImprovements(bool enable) { checkImprovements_ = enable; }
     void setMaxPositionStep(float mm) { maxPositionStep_ = mm; }
 
+    /// The engine's options for solveIK(stepSize, minChange, maxSteps): this object's inverse
+    /// method and improvement check, the strictest of the goals' tolerances.
+    simox::kinematics::DifferentialIkOptions engineOptions(float stepSize, float minChange,
+                                                           int maxSteps) const;
+
     const simox::kinematics::JointGroup& getJointGroup() const { return group_; }
     const std::vector<simox::kinematics::PoseGoal>& getGoals() const { return goals_; }
 

@@ -32,6 +32,7 @@ class SIMOX_CORE_EXPORT GenericIKSolver : public AdvancedIKSolver
     int maxSteps_ = 50;
     std::map<simox::model::NodeIndex, float> translationalJoints_;
     int lastSteps_ = 0;
+    simox::kinematics::DifferentialIkWorkspace workspace_;
 };
 
 using GenericIKSolverPtr = std::shared_ptr<GenericIKSolver>;

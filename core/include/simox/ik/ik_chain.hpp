@@ -27,7 +27,8 @@ class SIMOX_CORE_EXPORT IkChain
     /// 6 x dof Jacobian (rows x y z wx wy wz, mm and rad) at the last setQ.
     void jacobian(Eigen::MatrixXd& out);
 
-    /// Clamps into the limits; revolute joints whose range spans a full turn wrap first.
+    /// model::limitJointValue per joint with the problem's limits: joints that cover a full
+    /// turn (model::coversFullTurn) wrap first.
     void clampToLimits(Eigen::VectorXd& q) const;
     /// True when joint i is revolute with a full-turn range (clampToLimits wraps it).
     bool wraps(Eigen::Index i) const { return wraps_[static_cast<std::size_t>(i)]; }

@@ -72,8 +72,11 @@ struct SIMOX_CORE_EXPORT JointGroup
     /// The current values (0 for fixed nodes).
     void getValues(const model::RobotData& data, Eigen::VectorXd& out) const;
     /// Sets the values (limits applied as data.enforceJointLimits says) and updates the poses.
+    /// Throws simox::Exception ("expected N, got M") when values, data.q or data.globalPoses
+    /// do not have the group's and the model's sizes.
     void setValues(const model::RobotModel& model, model::RobotData& data, const Eigen::VectorXd& values) const;
-    /// Clamps into the limits; wrapping joints are moved by multiples of 2 pi first.
+    /// model::limitJointValue per joint: wrapping joints (model::coversFullTurn) are moved by
+    /// whole turns first, then every value is clamped.
     void clampToLimits(Eigen::VectorXd& values) const;
     /// True when every value lies within its limits (wrapping joints: up to a multiple of 2 pi).
     bool withinLimits(const Eigen::VectorXd& values, double tolerance = 1e-9) const;
@@ -82,10 +85,13 @@ struct SIMOX_CORE_EXPORT JointGroup
 /// 6 x n Jacobian of the frame `tcp` in world coordinates. Column i belongs to group.nodes[i]:
 /// revolute a x (p_tcp - p_joint) over a, prismatic (R axis) over 0, zero when the node does not
 /// move the tcp (not an ancestor) or is fixed. `out` must have 6 rows and group.size() columns.
+/// Checked on entry (simox::Exception, "expected N, got M"): the sizes of `out` and of
+/// data.globalPoses (the model's node count), and that `tcp` is a node of the model.
 SIMOX_CORE_EXPORT void computeJacobian(const model::RobotModel& model, const model::RobotData& data,
                                        const JointGroup& group, NodeIndex tcp, Eigen::Ref<Eigen::MatrixXd> out);
 
-/// 3 x n position Jacobian of a point (global, mm) rigidly attached to `body`.
+/// 3 x n position Jacobian of a point (global, mm) rigidly attached to `body`. Checks its
+/// arguments as computeJacobian does (`out` 3 x group.size()).
 SIMOX_CORE_EXPORT void computePointJacobian(const model::RobotModel& model, const model::RobotData& data,
                                             const JointGroup& group, NodeIndex body,
                                             const Eigen::Vector3d& pointGlobal,
@@ -118,7 +124,10 @@ SIMOX_CORE_EXPORT Vector6d poseError(const Pose& current, const Pose& goal);
 /// The rows of poseError chosen by `selection`, in Jacobian row order.
 SIMOX_CORE_EXPORT void selectRows(const Vector6d& error, unsigned selection, Eigen::Ref<Eigen::VectorXd> out);
 
-/// Angle (rad) of R_a^T R_b, robust near 0 and pi.
-SIMOX_CORE_EXPORT double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
+/// Angle (rad) of R_a^T R_b, robust near 0 and pi (math::rotationAngleBetween).
+inline double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
+{
+    return math::rotationAngleBetween(a, b);
+}
 
 } // namespace simox::kinematics

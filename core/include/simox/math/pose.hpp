@@ -31,8 +31,12 @@ SIMOX_CORE_EXPORT Eigen::Matrix4f toMatrix4f(const Pose& pose);
 /// Takes rotation and translation of `m`; the bottom row is ignored (it is (0 0 0 1) for poses).
 SIMOX_CORE_EXPORT Pose fromMatrix4f(const Eigen::Matrix4f& m);
 
-/// Angle of the rotation R_a^T R_b, in [0, pi].
+/// Angle of the rotation R_a^T R_b, in [0, pi], accurate near 0 and near pi. The library's one
+/// measure of an orientation error (the IK solvers, kinematics::rotationAngle, the tests).
 SIMOX_CORE_EXPORT double rotationAngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
+
+/// The rotation vector (axis * angle, angle in [0, pi]) of a rotation matrix: its logarithm.
+SIMOX_CORE_EXPORT Eigen::Vector3d rotationVector(const Eigen::Matrix3d& rotation);
 
 } // namespace math
 } // namespace simox

@@ -50,7 +50,44 @@ struct Joint
     bool isMovable() const { return type != JointType::Fixed; }
 };
 
-/// Applies limits as Simox does: clamps into [lo, hi], or wraps a limitless joint.
+// The one joint-limit rule of the library. Every caller (setting joint values, the joint groups
+// of the kinematics, the IK solvers) goes through limitJointValue; they differ only in which
+// joints they let wrap (applyJointLimits: limitless ones, as Simox; searches: coversFullTurn).
+
+/// Moves `value` by the smallest whole number of turns (2 pi) that brings it to lo (from below)
+/// or to hi (from above); a value within [lo, hi], NaN and the infinities are returned as they are.
+inline double wrapTowardsLimits(double value, double lo, double hi)
+{
+    constexpr double kTurn = 2.0 * M_PI;
+    if (!std::isfinite(value))
+        return value;
+    if (value < lo)
+        return value + kTurn * std::ceil((lo - value) / kTurn);
+    if (value > hi)
+        return value - kTurn * std::ceil((value - hi) / kTurn);
+    return value;
+}
+
+/// A joint value within [lo, hi]: a wrapping joint is first moved by whole turns
+/// (wrapTowardsLimits), then every value is clamped. NaN stays NaN (callers that refuse or
+/// replace it do so themselves); +-infinity become hi / lo.
+inline double limitJointValue(double value, double lo, double hi, bool wraps)
+{
+    if (wraps)
+        value = wrapTowardsLimits(value, lo, hi);
+    return value < lo ? lo : (value > hi ? hi : value);
+}
+
+/// A revolute joint that is limitless or whose range spans a full turn (to 1e-9 rad): every
+/// angle has an equivalent within its limits, so searches (IK, JointGroup::clampToLimits) wrap it.
+inline bool coversFullTurn(const Joint& joint)
+{
+    return joint.type == JointType::Revolute &&
+           (joint.limits.limitless || joint.limits.hi - joint.limits.lo >= 2.0 * M_PI - 1e-9);
+}
+
+/// Applies limits as Simox does when a value is set: a fixed joint is 0, NaN becomes the middle
+/// of the range, a limitless revolute joint wraps, every other joint is clamped (limitJointValue).
 SIMOX_CORE_EXPORT double applyJointLimits(const Joint& joint, double value);
 
 } // namespace simox::model

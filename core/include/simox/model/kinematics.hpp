@@ -1,5 +1,7 @@
 #pragma once
-// Forward kinematics as free functions over (model, data): the result lands in data.
+// Forward kinematics as free functions over (model, data): the result lands in data. Every
+// function checks on entry that data.q has model.nq() values and data.globalPoses one pose per
+// node, and throws simox::Exception saying "expected N, got M" otherwise.
 
 #include <simox/core/export.hpp>
 #include <simox/model/robot_data.hpp>
@@ -14,7 +16,8 @@ namespace simox::model
 /// The motion of a joint at value q (offset included): rotation about or translation along the axis.
 SIMOX_CORE_EXPORT Pose jointMotion(const Joint& joint, double q);
 
-/// Recomputes every node's global pose from data.q and data.basePose.
+/// Recomputes every node's global pose from data.q and data.basePose (a data without poses yet
+/// gets one per node).
 SIMOX_CORE_EXPORT void forwardKinematics(const RobotModel& model, RobotData& data);
 
 /// Recomputes the poses of `node` and its subtree (the parent's pose must be current).

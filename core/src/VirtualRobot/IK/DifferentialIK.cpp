@@ -159,11 +159,13 @@ bool DifferentialIK::checkTolerances()
     return true;
 }
 
-bool DifferentialIK::solveIK(float stepSize, float minChange, int maxSteps)
+simox::kinematics::DifferentialIkOptions
+DifferentialIK::engineOptions(float stepSize, float minChange, int maxSteps) const
 {
     THROW_VR_EXCEPTION_IF(goals_.empty(), "DifferentialIK::solveIK: no goal set (call setGoal first)");
     kin::DifferentialIkOptions options;
     options.method = toEngine(method_);
+    options.inverseParameter = invParameter_;
     options.stepSize = stepSize;
     options.minChange = minChange;
     options.maxSteps = maxSteps;
@@ -171,6 +173,12 @@ bool DifferentialIK::solveIK(float stepSize, float minChange, int maxSteps)
     // One tolerance for all goals: the strictest.
     options.positionTolerance = *std::min_element(tolerancePosition_.begin(), tolerancePosition_.end());
     options.orientationTolerance = *std::min_element(toleranceRotation_.begin(), toleranceRotation_.end());
+    return options;
+}
+
+bool DifferentialIK::solveIK(float stepSize, float minChange, int maxSteps)
+{
+    const kin::DifferentialIkOptions options = engineOptions(stepSize, minChange, maxSteps);
     Robot& robot = *rns_->getRobot();
     kin::solveDifferentialIk(robot.model(), robot.data(), group_, goals_, options, workspace_);
     return checkTolerances();

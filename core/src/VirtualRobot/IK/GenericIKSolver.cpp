@@ -3,7 +3,7 @@
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/VirtualRobotException.h>
-#include <limits>
+#include <simox/kinematics/differential_ik.hpp>
 #include <simox/model/kinematics.hpp>
 
 namespace VirtualRobot
@@ -38,37 +38,29 @@ bool GenericIKSolver::solve(const Eigen::Matrix4f& globalPose, CartesianSelectio
     jacobian_->setGoal(globalPose, rns_->getTCP(), selection, maxErrorPositionMM_, maxErrorOrientationRad_);
     Robot& robot = *rns_->getRobot();
     const kin::JointGroup& group = jacobian_->getJointGroup();
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    Eigen::VectorXd q, best;
-    double bestError = std::numeric_limits<double>::infinity();
-    for (int attempt = 0; attempt < std::max(1, maxLoops); ++attempt)
-    {
-        if (attempt > 0) // a random configuration within the limits
+    kin::ModelIkChain chain(robot.model(), robot.data(), group);
+    kin::DifferentialIkSearch search;
+    search.maxAttempts = std::max(1, maxLoops);
+    search.restart = [&](Eigen::VectorXd& q) { // a random configuration within the limits
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        q.resize(group.size());
+        for (Eigen::Index i = 0; i < group.size(); ++i)
         {
-            q.resize(group.size());
-            for (Eigen::Index i = 0; i < group.size(); ++i)
-            {
-                const auto fixed = translationalJoints_.find(group.nodes[static_cast<std::size_t>(i)]);
-                q[i] = fixed != translationalJoints_.end() ? fixed->second
-                                                           : group.lo[i] + (group.hi[i] - group.lo[i]) * unit(random_);
-            }
-            group.setValues(robot.model(), robot.data(), q);
+            const auto fixed = translationalJoints_.find(group.nodes[static_cast<std::size_t>(i)]);
+            q[i] = fixed != translationalJoints_.end()
+                       ? fixed->second
+                       : group.lo[i] + (group.hi[i] - group.lo[i]) * unit(random_);
         }
-        const bool reached = jacobian_->solveIK(stepSize_, 0.0f, maxSteps_);
-        // Verify by a full forward kinematics pass before reporting success.
+    };
+    search.accept = [&](const Eigen::VectorXd&) { // verified by a full forward kinematics pass
         simox::model::forwardKinematics(robot.model(), robot.data());
-        if (reached && jacobian_->checkTolerances() && checkValid())
-            return true;
-        const double error = jacobian_->getErrorPosition() + 100.0 * jacobian_->getErrorRotation();
-        if (error < bestError)
-        {
-            bestError = error;
-            group.getValues(robot.data(), best);
-        }
-    }
-    if (best.size() == group.size())
-        group.setValues(robot.model(), robot.data(), best);
-    return false;
+        return jacobian_->checkTolerances() && checkValid();
+    };
+    const kin::DifferentialIkSearchResult result = kin::searchDifferentialIk(
+        chain, jacobian_->getGoals(), jacobian_->engineOptions(stepSize_, 0.0f, maxSteps_), search,
+        workspace_);
+    lastSteps_ = result.steps;
+    return result.success;
 }
 
 } // namespace VirtualRobot
