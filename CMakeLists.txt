@@ -19,6 +19,7 @@ include(SimoxPlugin)
 
 option(SIMOX_WERROR "Treat warnings in the project's own code as errors" ON)
 option(SIMOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SIMOX_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 option(SIMOX_BUILD_TESTS "Build the test suite" ON)
 option(SIMOX_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(SIMOX_BUILD_APPS "Build the simox command line tool" ON)
@@ -34,6 +35,14 @@ if(SIMOX_SANITIZE)
   # Known third-party findings, suppressed by hooks compiled into each executable.
   set(SIMOX_SANITIZER_DEFAULTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizers/sanitizer_defaults.cpp)
   add_compile_definitions(SIMOX_ASAN_SUPPRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizers/asan.supp")
+endif()
+
+if(SIMOX_SANITIZE_THREAD)
+  if(SIMOX_SANITIZE)
+    message(FATAL_ERROR "SIMOX_SANITIZE_THREAD and SIMOX_SANITIZE exclude each other (ThreadSanitizer cannot run with AddressSanitizer)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Where the build tree collects runtime-loadable plugins, and where an install puts them.

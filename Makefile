@@ -4,7 +4,7 @@ PRESET ?= $(if $(CI),ci,dev)
 BUILD_DIR := build/$(PRESET)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo bench asan clean
+.PHONY: all deps configure build test demo bench asan tsan clean
 
 all: build
 
@@ -33,6 +33,14 @@ bench: deps
 
 asan:
 	$(MAKE) test PRESET=asan
+
+# ThreadSanitizer over the tests where many threads share one object (collision world, validity
+# checker, backends, planners): only their targets are built.
+TSAN_TESTS := test_collision_world test_collision_backends
+tsan: deps
+	cmake --preset tsan
+	cmake --build build/tsan -j $(JOBS) --target $(TSAN_TESTS)
+	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest --test-dir build/tsan --output-on-failure -j 1 -R "Thread|Parallel|Validity" --timeout 1800
 
 clean:
 	rm -rf build out

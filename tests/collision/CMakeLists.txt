@@ -15,3 +15,12 @@ foreach(plugin simox-collision-fcl simox-collision-bullet simox-mesh-loader-coin
     add_dependencies(test_collision_facade ${plugin})
   endif()
 endforeach()
+# The collision world: the matrix, hand-computed verdicts, objects, bad input, sampled pairs;
+# ArmarIII against brute force, every backend through the world, threads on one world.
+simox_add_test(test_collision_world
+  SOURCES test_collision_world.cpp test_collision_world_armar.cpp)
+foreach(plugin simox-collision-fcl simox-collision-bullet simox-mesh-loader-coin)
+  if(TARGET ${plugin})
+    add_dependencies(test_collision_world ${plugin})
+  endif()
+endforeach()

@@ -1,6 +1,6 @@
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
-namespace VirtualRobot
+namespace simox
 {
 namespace
 {
@@ -12,15 +12,12 @@ std::string withLocation(const std::string& file, int line, const std::string& m
 }
 } // namespace
 
-VirtualRobotException::VirtualRobotException(const std::string& message)
-    : std::runtime_error(message), message_(message)
-{
-}
+Exception::Exception(const std::string& message) : std::runtime_error(message), message_(message) {}
 
-VirtualRobotException::VirtualRobotException(std::string file, int line, const std::string& message)
+Exception::Exception(std::string file, int line, const std::string& message)
     : std::runtime_error(withLocation(file, line, message)), file_(std::move(file)), line_(line),
       message_(message)
 {
 }
 
-} // namespace VirtualRobot
+} // namespace simox

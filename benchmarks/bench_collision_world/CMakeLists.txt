@@ -1,0 +1,16 @@
+# bench_collision_world: the collision world on ArmarIII and the Panda shelf, 1 and 2 threads,
+# beside FCL's DynamicAABBTreeCollisionManager fed the same meshes and poses.
+add_executable(bench_collision_world bench_collision_world.cpp)
+target_link_libraries(bench_collision_world PRIVATE Simox::core Threads::Threads)
+target_compile_definitions(bench_collision_world PRIVATE SIMOX_SHARED_DIR="${SIMOX_SHARED_DIR}")
+simox_project_target(bench_collision_world)
+find_package(fcl 0.7 CONFIG QUIET)
+if(TARGET fcl)
+  target_link_libraries(bench_collision_world PRIVATE fcl)
+  target_compile_definitions(bench_collision_world PRIVATE SIMOX_BENCH_RAW_FCL=1)
+endif()
+foreach(plugin simox-collision-fcl simox-collision-bullet simox-mesh-loader-coin)
+  if(TARGET ${plugin})
+    add_dependencies(bench_collision_world ${plugin})
+  endif()
+endforeach()

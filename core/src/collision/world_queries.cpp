@@ -1,0 +1,256 @@
+// The collision world's queries: bodies placed from the RobotData, a broadphase on their world
+// boxes, the backend's narrowphase for the pairs that remain.
+
+#include <simox/collision/broadphase.hpp>
+#include <simox/collision/collision_world.hpp>
+#include <simox/core/exception.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace simox::collision
+{
+
+namespace
+{
+
+/// Boxes are grown by this much (mm) beyond the rounding of a float box mapped by a double
+/// pose, so that a box gap never exceeds the true distance of what the boxes hold.
+constexpr double kBoxSlack = 1e-4;
+
+/// A pair set with few pairs per body is cheaper to test pair by pair than to sweep.
+bool sweepPays(const PairSet& pairs)
+{
+    return pairs.size() > 4 * pairs.bodies().size();
+}
+
+bool boxesOverlap(const WorldScratch& s, BodyIndex a, BodyIndex b)
+{
+    return (s.boxMin[a].array() <= s.boxMax[b].array()).all() &&
+           (s.boxMin[b].array() <= s.boxMax[a].array()).all();
+}
+
+double boxGap(const WorldScratch& s, BodyIndex a, BodyIndex b)
+{
+    const Eigen::Vector3d gap = (s.boxMin[a] - s.boxMax[b])
+                                    .cwiseMax(s.boxMin[b] - s.boxMax[a])
+                                    .cwiseMax(Eigen::Vector3d::Zero());
+    return gap.norm();
+}
+
+/// Calls `visit(a, b)` for each pair of `pairs` whose grown boxes overlap, in no particular
+/// order, until it returns false.
+template <class Visit>
+void forEachOverlappingPair(const PairSet& pairs, WorldScratch& s, Visit&& visit)
+{
+    if (!sweepPays(pairs))
+    {
+        for (const BodyPair& pair : pairs.pairs())
+            if (boxesOverlap(s, pair.first, pair.second) && !visit(pair.first, pair.second))
+                return;
+        return;
+    }
+    sweepAndPrune(pairs.bodies(), s.boxMin, s.boxMax, s.order,
+                  [&](BodyIndex a, BodyIndex b)
+                  { return !pairs.contains(a, b) || visit(std::min(a, b), std::max(a, b)); });
+}
+
+} // namespace
+
+Pose CollisionWorld::bodyPose(BodyIndex index, const model::RobotData& data,
+                              const std::vector<Pose>* objectPoses) const
+{
+    const Body& body = bodies_[index];
+    if (body.node != model::kNoIndex)
+        return body.poseIsIdentity ? data.globalPose(body.node)
+                                   : data.globalPose(body.node) * body.pose;
+    if (body.kind == BodyKind::Object && objectPoses)
+        return (*objectPoses)[body.objectSlot];
+    return body.pose;
+}
+
+void CollisionWorld::checkQuery(const model::RobotData& data, const WorldQueryScope& scope) const
+{
+    if (robot_ && data.globalPoses.size() != robot_->numberOfNodes())
+        throw Exception("collision world query: expected a RobotData of robot '" + robot_->name() +
+                        "' with " + std::to_string(robot_->numberOfNodes()) + " node poses, got " +
+                        std::to_string(data.globalPoses.size()));
+    if (scope.objectPoses && scope.objectPoses->size() != objectBodies_.size())
+        throw Exception("collision world query: expected " + std::to_string(objectBodies_.size()) +
+                        " object poses, got " + std::to_string(scope.objectPoses->size()));
+    if (scope.pairs && !scope.pairs->empty() &&
+        scope.pairs->bodies().back() >= static_cast<BodyIndex>(bodies_.size()))
+        throw Exception("collision world query: the pair set belongs to a larger world (" +
+                        std::to_string(scope.pairs->bodies().back() + 1) +
+                        " bodies, this one has " + std::to_string(bodies_.size()) + ")");
+}
+
+void CollisionWorld::placeBodies(const PairSet& pairs, const model::RobotData& data,
+                                 const std::vector<Pose>* objectPoses, double grow,
+                                 WorldScratch& s) const
+{
+    const std::size_t n = bodies_.size();
+    if (s.poses.size() < n)
+    {
+        s.poses.resize(n);
+        s.boxMin.resize(n);
+        s.boxMax.resize(n);
+    }
+    for (BodyIndex index : pairs.bodies())
+    {
+        const Body& body = bodies_[index];
+        Pose& pose = s.poses[index];
+        pose = bodyPose(index, data, objectPoses);
+        // The box of the local box's corners: centre mapped, half extents through |R|.
+        const Eigen::Vector3d localMin = body.localBounds.min.cast<double>();
+        const Eigen::Vector3d localMax = body.localBounds.max.cast<double>();
+        const Eigen::Vector3d centre = pose * (0.5 * (localMin + localMax));
+        const Eigen::Vector3d half = pose.linear().cwiseAbs() * (0.5 * (localMax - localMin)) +
+                                     Eigen::Vector3d::Constant(grow + kBoxSlack);
+        s.boxMin[index] = centre - half;
+        s.boxMax[index] = centre + half;
+    }
+}
+
+WorldCollisionResult CollisionWorld::collide(const model::RobotData& data,
+                                             const WorldCollisionRequest& request,
+                                             WorldScratch& scratch) const
+{
+    checkQuery(data, request.scope);
+    if (!(request.securityMargin >= 0.0) || !std::isfinite(request.securityMargin))
+        throw Exception("collision world query: expected a finite security margin >= 0, got " +
+                        std::to_string(request.securityMargin));
+    const PairSet& pairs = request.scope.pairs ? *request.scope.pairs : allPairs_;
+    placeBodies(pairs, data, request.scope.objectPoses, request.securityMargin, scratch);
+
+    CollisionRequest narrow;
+    narrow.securityMargin = request.securityMargin;
+    narrow.computeContacts = request.computeContacts;
+    narrow.maxContacts = std::max<std::size_t>(1, request.maxContactsPerPair);
+
+    WorldCollisionResult result;
+    forEachOverlappingPair(pairs, scratch,
+                           [&](BodyIndex a, BodyIndex b)
+                           {
+                               ++result.narrowphaseTests;
+                               CollisionResult hit =
+                                   backend_->collide(*bodies_[a].model, scratch.poses[a],
+                                                     *bodies_[b].model, scratch.poses[b], narrow);
+                               if (!hit.collision)
+                                   return true;
+                               result.collision = true;
+                               result.pairs.emplace_back(a, b);
+                               if (request.computeContacts)
+                                   result.contacts.push_back({{a, b}, std::move(hit.contacts)});
+                               return !request.stopAtFirst;
+                           });
+    if (result.pairs.size() > 1)
+    {
+        // Sorted by pair, contacts alongside.
+        std::vector<std::size_t> order(result.pairs.size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+            order[i] = i;
+        std::sort(order.begin(), order.end(),
+                  [&](std::size_t x, std::size_t y) { return result.pairs[x] < result.pairs[y]; });
+        std::vector<BodyPair> sortedPairs;
+        std::vector<PairContacts> sortedContacts;
+        for (std::size_t i : order)
+        {
+            sortedPairs.push_back(result.pairs[i]);
+            if (request.computeContacts)
+                sortedContacts.push_back(std::move(result.contacts[i]));
+        }
+        result.pairs = std::move(sortedPairs);
+        result.contacts = std::move(sortedContacts);
+    }
+    return result;
+}
+
+WorldDistanceResult CollisionWorld::distance(const model::RobotData& data,
+                                             const WorldDistanceRequest& request,
+                                             WorldScratch& scratch) const
+{
+    checkQuery(data, request.scope);
+    if (std::isnan(request.upperBound) || request.upperBound < 0.0)
+        throw Exception("collision world query: expected an upper bound >= 0, got " +
+                        std::to_string(request.upperBound));
+    const PairSet& pairs = request.scope.pairs ? *request.scope.pairs : allPairs_;
+    placeBodies(pairs, data, request.scope.objectPoses, 0.0, scratch);
+
+    // Nearest boxes first: the best distance drops early, and every pair whose boxes are
+    // farther apart than it is skipped (a box gap never exceeds the distance it bounds).
+    scratch.candidates.clear();
+    for (const BodyPair& pair : pairs.pairs())
+    {
+        const double gap = boxGap(scratch, pair.first, pair.second);
+        if (gap < request.upperBound)
+            scratch.candidates.push_back({gap, pair});
+    }
+    std::sort(scratch.candidates.begin(), scratch.candidates.end(),
+              [](const WorldScratch::Candidate& x, const WorldScratch::Candidate& y)
+              { return x.gap < y.gap || (x.gap == y.gap && x.pair < y.pair); });
+
+    WorldDistanceResult result;
+    double best = request.upperBound;
+    for (const WorldScratch::Candidate& candidate : scratch.candidates)
+    {
+        if (candidate.gap >= best)
+            break;
+        const BodyIndex a = candidate.pair.first;
+        const BodyIndex b = candidate.pair.second;
+        DistanceRequest narrow;
+        narrow.upperBound = best;
+        ++result.narrowphaseTests;
+        const DistanceResult d = backend_->distance(*bodies_[a].model, scratch.poses[a],
+                                                    *bodies_[b].model, scratch.poses[b], narrow);
+        if (d.distance < best)
+        {
+            best = d.distance;
+            result.distance = d.distance;
+            result.pair = candidate.pair;
+            result.pointOnFirst = d.pointOnA;
+            result.pointOnSecond = d.pointOnB;
+            if (best <= 0.0)
+                break;
+        }
+    }
+    return result;
+}
+
+bool CollisionWorld::inCollision(const model::RobotData& data, const PairSet* pairs,
+                                 WorldScratch& scratch) const
+{
+    WorldCollisionRequest request;
+    request.scope.pairs = pairs;
+    return collide(data, request, scratch).collision;
+}
+
+// The convenience overloads reuse one scratch per thread: no allocation after the first query,
+// and no sharing between threads.
+namespace
+{
+WorldScratch& threadScratch()
+{
+    thread_local WorldScratch scratch;
+    return scratch;
+}
+} // namespace
+
+WorldCollisionResult CollisionWorld::collide(const model::RobotData& data,
+                                             const WorldCollisionRequest& request) const
+{
+    return collide(data, request, threadScratch());
+}
+
+bool CollisionWorld::inCollision(const model::RobotData& data, const PairSet* pairs) const
+{
+    return inCollision(data, pairs, threadScratch());
+}
+
+WorldDistanceResult CollisionWorld::distance(const model::RobotData& data,
+                                             const WorldDistanceRequest& request) const
+{
+    return distance(data, request, threadScratch());
+}
+
+} // namespace simox::collision
