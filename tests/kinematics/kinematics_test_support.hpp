@@ -37,6 +37,25 @@ inline std::shared_ptr<const model::RobotModel> loadStructure(const std::string&
     return VirtualRobot::RobotIO::loadRobotModel(file, options);
 }
 
+/// The project's demo arm (data/robots/demo_arm) with its "Arm" node set as a joint group and a
+/// data at the initial configuration.
+struct DemoArm
+{
+    std::shared_ptr<const model::RobotModel> model =
+        loadStructure(projectDataPath("robots/demo_arm/demo_arm.xml"));
+    const model::NodeSetSpec* set = model->findNodeSet("Arm");
+    kinematics::JointGroup group{*model, set->nodes};
+    model::RobotData data{*model};
+
+    /// The TCP pose at q (from the initial configuration of the other joints).
+    Pose forward(const Eigen::VectorXd& q) const
+    {
+        model::RobotData d = data;
+        group.setValues(*model, d, q);
+        return d.globalPose(set->tcp);
+    }
+};
+
 /// Uniform values within the limits of the group's joints.
 inline Eigen::VectorXd randomConfiguration(const kinematics::JointGroup& group, std::mt19937_64& random)
 {

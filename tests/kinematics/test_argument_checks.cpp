@@ -27,15 +27,6 @@ template <class Call> void expectRefused(Call call, const std::vector<std::strin
     }
 }
 
-struct DemoArm
-{
-    std::shared_ptr<const model::RobotModel> model =
-        loadStructure(projectDataPath("robots/demo_arm/demo_arm.xml"));
-    const model::NodeSetSpec* set = model->findNodeSet("Arm");
-    kinematics::JointGroup group{*model, set->nodes};
-    model::RobotData data{*model};
-};
-
 TEST(ArgumentChecks, ForwardKinematicsChecksQAndPoses)
 {
     DemoArm arm;

@@ -17,22 +17,6 @@ namespace
 {
 namespace kin = kinematics;
 
-struct Arm
-{
-    std::shared_ptr<const model::RobotModel> model =
-        loadStructure(projectDataPath("robots/demo_arm/demo_arm.xml"));
-    const model::NodeSetSpec* set = model->findNodeSet("Arm");
-    kin::JointGroup group{*model, set->nodes};
-    model::RobotData start{*model};
-
-    Pose forward(const Eigen::VectorXd& q) const
-    {
-        model::RobotData d = start;
-        group.setValues(*model, d, q);
-        return d.globalPose(set->tcp);
-    }
-};
-
 kin::DifferentialIkOptions makeOptions(double positionTolerance, double orientationTolerance,
                                        int maxSteps)
 {
@@ -52,10 +36,10 @@ Eigen::VectorXd reference()
 
 TEST(DifferentialIkLoop, TheModelOverloadIsTheChainLoop)
 {
-    Arm arm;
+    const DemoArm arm;
     const std::vector<kin::PoseGoal> goals{{arm.set->tcp, arm.forward(reference()), kin::All}};
     const kin::DifferentialIkOptions options = makeOptions(0.01, 1e-4, 200);
-    model::RobotData a = arm.start, b = arm.start;
+    model::RobotData a = arm.data, b = arm.data;
     kin::DifferentialIkWorkspace wa, wb;
     const kin::DifferentialIkResult ra =
         kin::solveDifferentialIk(*arm.model, a, arm.group, goals, options, wa);
@@ -70,7 +54,7 @@ TEST(DifferentialIkLoop, TheModelOverloadIsTheChainLoop)
 
 TEST(DifferentialIkLoop, BacktrackingNeverIncreasesTheError)
 {
-    Arm arm;
+    const DemoArm arm;
     // Far target: the loop must not end worse than it started.
     Eigen::VectorXd far = reference();
     far[1] = -1.5;
@@ -78,7 +62,7 @@ TEST(DifferentialIkLoop, BacktrackingNeverIncreasesTheError)
     const std::vector<kin::PoseGoal> goals{{arm.set->tcp, arm.forward(far), kin::All}};
     kin::DifferentialIkOptions options;
     options.maxSteps = 5;
-    model::RobotData data = arm.start;
+    model::RobotData data = arm.data;
     double p0 = 0.0, r0 = 0.0, p1 = 0.0, r1 = 0.0;
     kin::goalErrors(data, goals, p0, r0);
     kin::DifferentialIkWorkspace ws;
@@ -92,7 +76,7 @@ TEST(DifferentialIkLoop, BacktrackingNeverIncreasesTheError)
 
 TEST(DifferentialIkSearch, RefusedSolutionsRestartAndTheBudgetHolds)
 {
-    Arm arm;
+    const DemoArm arm;
     const std::vector<kin::PoseGoal> goals{{arm.set->tcp, arm.forward(reference()), kin::All}};
     const kin::DifferentialIkOptions options = makeOptions(0.1, 1e-3, 300);
     std::mt19937_64 random(5);
@@ -106,7 +90,7 @@ TEST(DifferentialIkSearch, RefusedSolutionsRestartAndTheBudgetHolds)
     };
     search.accept = [&](const Eigen::VectorXd&)
     { return ++accepts >= 2; }; // refuse the first solution
-    model::RobotData data = arm.start;
+    model::RobotData data = arm.data;
     kin::ModelIkChain chain(*arm.model, data, arm.group);
     kin::DifferentialIkWorkspace ws;
     const kin::DifferentialIkSearchResult r =
@@ -124,7 +108,7 @@ TEST(DifferentialIkSearch, RefusedSolutionsRestartAndTheBudgetHolds)
     tight.maxAttempts = 100;
     tight.maxTotalSteps = 10;
     tight.accept = [](const Eigen::VectorXd&) { return false; };
-    data = arm.start;
+    data = arm.data;
     const kin::DifferentialIkSearchResult t =
         kin::searchDifferentialIk(chain, goals, options, tight, ws);
     EXPECT_FALSE(t.success);
@@ -135,20 +119,20 @@ TEST(DifferentialIkSearch, RefusedSolutionsRestartAndTheBudgetHolds)
     kin::DifferentialIkSearch stopped = tight;
     stopped.maxTotalSteps = -1;
     stopped.stop = [] { return true; };
-    data = arm.start;
+    data = arm.data;
     EXPECT_EQ(kin::searchDifferentialIk(chain, goals, options, stopped, ws).attempts, 1);
 }
 
 TEST(DifferentialIkSearch, FailureLeavesTheBestConfiguration)
 {
-    Arm arm;
+    const DemoArm arm;
     Pose unreachable = Pose::Identity();
     unreachable.translation() = Eigen::Vector3d(5000, 0, 0);
     const std::vector<kin::PoseGoal> goals{{arm.set->tcp, unreachable, kin::Position}};
     kin::DifferentialIkOptions options;
     options.maxSteps = 30;
     std::mt19937_64 random(9);
-    model::RobotData data = arm.start;
+    model::RobotData data = arm.data;
     double p = 0.0, o = 0.0;
     kin::goalErrors(data, goals, p, o);
     const double initial = p;
@@ -194,9 +178,9 @@ TEST(DifferentialIkSearch, GenericIKSolverCountsItsSteps)
 
 TEST(DifferentialIkSearch, JacobianPluginCountsRestartsInItsBudget)
 {
-    Arm arm;
+    const DemoArm arm;
     ik::IkProblem problem =
-        ik::makeIkProblem(*arm.model, arm.start, *arm.set, arm.forward(reference()));
+        ik::makeIkProblem(*arm.model, arm.data, *arm.set, arm.forward(reference()));
     problem.positionTolerance = 0.1;
     problem.orientationTolerance = 1e-3;
     problem.maxIterations = 40;

@@ -95,12 +95,11 @@ TEST(JointLimits, SearchesWrapJointsThatCoverAFullTurn)
 
 TEST(JointLimits, JointGroupAndIkChainApplyTheSameRule)
 {
-    const auto m = loadStructure(projectDataPath("robots/demo_arm/demo_arm.xml"));
-    const model::NodeSetSpec* set = m->findNodeSet("Arm");
-    ASSERT_NE(set, nullptr);
-    const kinematics::JointGroup group(*m, set->nodes);
-    const model::RobotData data(*m);
-    const ik::IkProblem problem = ik::makeIkProblem(*m, data, *set, Pose::Identity());
+    const DemoArm arm;
+    const model::RobotModel& m = *arm.model;
+    const model::NodeSetSpec* set = arm.set;
+    const kinematics::JointGroup& group = arm.group;
+    const ik::IkProblem problem = ik::makeIkProblem(m, arm.data, *set, Pose::Identity());
     const ik::IkChain chain(problem);
     std::mt19937_64 random(3);
     std::uniform_real_distribution<double> wide(-12.0, 12.0);
@@ -114,7 +113,7 @@ TEST(JointLimits, JointGroupAndIkChainApplyTheSameRule)
         chain.clampToLimits(b);
         for (Eigen::Index i = 0; i < q.size(); ++i)
         {
-            const model::Joint& joint = m->node(set->nodes[static_cast<std::size_t>(i)]).joint;
+            const model::Joint& joint = m.node(set->nodes[static_cast<std::size_t>(i)]).joint;
             const double expected = model::limitJointValue(q[i], joint.limits.lo, joint.limits.hi,
                                                            model::coversFullTurn(joint));
             EXPECT_EQ(a[i], expected);
@@ -127,9 +126,8 @@ TEST(JointLimits, JointGroupAndIkChainApplyTheSameRule)
 
 TEST(JointLimits, WithinLimitsToleratesWholeTurnsOnlyForWrappingJoints)
 {
-    const auto m = loadStructure(projectDataPath("robots/demo_arm/demo_arm.xml"));
-    const model::NodeSetSpec* set = m->findNodeSet("Arm");
-    const kinematics::JointGroup group(*m, set->nodes);
+    const DemoArm arm;
+    const kinematics::JointGroup& group = arm.group;
     Eigen::VectorXd q = Eigen::VectorXd::Zero(group.size());
     EXPECT_TRUE(group.withinLimits(q));
     q[0] = group.hi[0] + 1e-10; // within the default tolerance of 1e-9
