@@ -29,6 +29,13 @@ add_custom_target(simox-test-plugin-fixtures DEPENDS ${fixture_targets})
 
 simox_add_test(test_plugin_registry SOURCES test_plugin_registry.cpp test_plugin_interfaces.cpp)
 simox_add_test(test_plugin_config SOURCES test_plugin_config.cpp)
+# Declared parameters and [KIND.NAME] tables reaching the plugins (the real ones when built).
+simox_add_test(test_plugin_options SOURCES test_plugin_options.cpp)
+foreach(plugin_target simox-ik-solver-lm simox-collision-fcl simox-collision-bullet)
+  if(TARGET ${plugin_target})
+    add_dependencies(test_plugin_options ${plugin_target})
+  endif()
+endforeach()
 foreach(test test_plugin_registry test_plugin_config)
   add_dependencies(${test} simox-test-plugin-fixtures)
   target_compile_definitions(${test} PRIVATE SIMOX_TEST_PLUGIN_DIR="${SIMOX_TEST_PLUGIN_DIR}")

@@ -233,6 +233,43 @@ TEST_F(ConfigFiles, AnUnknownBackendListsTheBackendsFoundForItsKind)
     EXPECT_NO_THROW(good.validate(registry));
 }
 
+TEST_F(ConfigFiles, SelectingARefusedPluginNamesTheRefusedFileAndItsReason)
+{
+    // A plugin refused before its descriptor was read has no known name; its file name
+    // (simox_add_plugin: libsimox-KIND-NAME.so) ties it to the selection.
+    simox::plugin::PluginRegistry registry;
+    registry.loadDirectory(SIMOX_TEST_PLUGIN_DIR);
+    Config config;
+    config.mergeText("[test-greeter]\nbackend = \"wrong_abi\"\n", "site.toml");
+    const std::string refusal = std::string("; ") + SIMOX_TEST_PLUGIN_DIR +
+                                "/wrong_abi.so (by its file name, maybe that plugin) was refused: "
+                                "ABI mismatch: the plugin has plugin ABI version";
+    try
+    {
+        config.validate(registry);
+        FAIL() << "expected an exception";
+    }
+    catch (const VirtualRobot::VirtualRobotException& e)
+    {
+        const std::string message = e.what();
+        EXPECT_EQ(message.rfind("site.toml:2: unknown test-greeter backend \"wrong_abi\"; "
+                                "backends found for test-greeter: hello, unlicensed, odd",
+                                0),
+                  0u)
+            << message;
+        EXPECT_NE(message.find(refusal), std::string::npos) << message;
+    }
+    try
+    {
+        registry.createInstance("test-greeter", "wrong_abi");
+        FAIL() << "expected an exception";
+    }
+    catch (const VirtualRobot::VirtualRobotException& e)
+    {
+        EXPECT_NE(std::string(e.what()).find(refusal), std::string::npos) << e.what();
+    }
+}
+
 TEST_F(ConfigFiles, AnUnknownKindIsReportedAtItsSection)
 {
     simox::plugin::PluginRegistry registry;
@@ -271,14 +308,16 @@ TEST(BuiltinDefaults, EverySelectedDefaultIsCreatedWithoutPlugins)
         if (backend.empty())
             continue;
         ++selected;
-        EXPECT_TRUE(registry.contains(kind, backend)) << kind << " default '" << backend << "' is not built in";
+        EXPECT_TRUE(registry.contains(kind, backend))
+            << kind << " default '" << backend << "' is not built in";
         simox::plugin::PluginRegistry::Instance instance = registry.createInstance(kind, backend);
         EXPECT_NE(instance.object, nullptr) << kind;
         if (instance.object)
             instance.destroy(instance.object);
     }
     EXPECT_GE(selected, 2);
-    const auto collision = simox::plugin::createSelected<simox::collision::CollisionBackend>(registry, defaults);
+    const auto collision =
+        simox::plugin::createSelected<simox::collision::CollisionBackend>(registry, defaults);
     ASSERT_TRUE(collision);
     EXPECT_EQ(collision->name(), "pqp");
 }

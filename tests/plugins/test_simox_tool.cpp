@@ -142,3 +142,84 @@ TEST(SimoxTool, AMissingConfigFileIsAnError)
     EXPECT_EQ(run.err,
               "simox: --config names /nonexistent/simox.toml, which is not a readable file\n");
 }
+
+TEST(SimoxTool, ConfigListsEachPluginsParametersWithValuesAndOrigins)
+{
+    const auto config = writeConfig("params.toml", "[ik-solver.jacobian]\nstall_steps = 9\n");
+    const ToolRun text = simox("config --config " + config.string());
+    ASSERT_EQ(text.status, 0) << text.err;
+    EXPECT_NE(text.out.find("  [ik-solver.jacobian]\n"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("stall_steps = 9"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("# " + config.string() + ":2: steps without progress"),
+              std::string::npos)
+        << text.out;
+    EXPECT_NE(text.out.find("# built-in default: iteration budget"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("  [collision.pqp]  (no parameters)\n"), std::string::npos) << text.out;
+
+    const ToolRun run = simox("config --json --config " + config.string());
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto json = nlohmann::json::parse(run.out);
+    bool found = false;
+    for (const auto& plugin : json.at("plugin_parameters"))
+    {
+        if (plugin.at("kind") != "ik-solver" || plugin.at("name") != "jacobian")
+            continue;
+        EXPECT_TRUE(plugin.at("available").get<bool>());
+        for (const auto& parameter : plugin.at("parameters"))
+        {
+            if (parameter.at("name") == "stall_steps")
+            {
+                found = true;
+                EXPECT_EQ(parameter.at("value"), 9);
+                EXPECT_EQ(parameter.at("default"), 50);
+                EXPECT_EQ(parameter.at("origin"), config.string() + ":2");
+            }
+            else
+                EXPECT_EQ(parameter.at("origin"), "built-in default") << parameter.dump();
+        }
+    }
+    EXPECT_TRUE(found) << run.out;
+}
+
+TEST(SimoxTool, ConfigRefusesAnUnknownPluginParameterWithStatus2)
+{
+    const auto config = writeConfig("param-typo.toml", "[ik-solver.jacobian]\n\nstall_step = 9\n");
+    const ToolRun run = simox("config --config " + config.string());
+    EXPECT_EQ(run.status, 2);
+    EXPECT_EQ(run.err, config.string() +
+                           ":3: ik-solver 'jacobian' has no parameter 'stall_step'; it has: "
+                           "max_iterations, orientation_tolerance, position_tolerance, "
+                           "stall_steps, step_size\n");
+    EXPECT_TRUE(run.out.empty()) << run.out;
+}
+
+TEST(SimoxTool, ConfigRefusesAWronglyTypedPluginParameterWithStatus2)
+{
+    const auto config = writeConfig("param-type.toml", "[ik-solver.jacobian]\nstep_size = \"x\"\n");
+    const ToolRun run = simox("config --json --config " + config.string());
+    EXPECT_EQ(run.status, 2);
+    EXPECT_EQ(run.err, config.string() +
+                           ":2: ik-solver 'jacobian' parameter 'step_size': expected a float in "
+                           "[0.000001, 1.0], got string \"x\"\n");
+}
+
+TEST(SimoxTool, IkAppliesTheSolverTableOfTheConfig)
+{
+    // max_iterations = 1 cannot reach a target far from the seed; the default budget does.
+    const std::string robot = std::string(SIMOX_PROJECT_DATA_DIR) + "/robots/demo_arm/demo_arm.xml";
+    const std::string target = " --rns Arm --target 0 0 1000 1 0 0 0";
+    const ToolRun solved = simox("ik " + robot + target + " --json");
+    const auto limited =
+        writeConfig("ik-limited.toml", "[ik-solver.jacobian]\nmax_iterations = 1\n");
+    const ToolRun failed = simox("ik " + robot + target + " --json --config " + limited.string());
+    ASSERT_NE(solved.out.find("\"success\""), std::string::npos) << solved.out << solved.err;
+    EXPECT_EQ(nlohmann::json::parse(solved.out).at("success"), true) << solved.out;
+    EXPECT_EQ(nlohmann::json::parse(failed.out).at("success"), false) << failed.out;
+    const auto typo = writeConfig("ik-typo.toml", "[ik-solver.jacobian]\nmax_iteration = 1\n");
+    const ToolRun refused = simox("ik " + robot + target + " --config " + typo.string());
+    EXPECT_EQ(refused.status, 2);
+    EXPECT_NE(refused.err.find(typo.string() + ":2: ik-solver 'jacobian' has no parameter "
+                                               "'max_iteration'"),
+              std::string::npos)
+        << refused.err;
+}

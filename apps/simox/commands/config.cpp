@@ -19,8 +19,10 @@ constexpr const char* kHelp = R"(usage: simox config [--json] [--config FILE]
 Prints the effective configuration: the built-in defaults, overridden in turn by
 $XDG_CONFIG_HOME/simox/simox.toml (or ~/.config/...), ./simox.toml, $SIMOX_CONFIG and
 --config FILE, with the origin (FILE:LINE or built-in default) of every value, then checks
-the selected backends against the plugins found.
-Exit status: 0, or 2 for a bad configuration (reported as FILE:LINE: message).
+the selected backends against the plugins found and lists the parameters of every available
+plugin with its current value and origin (a [KIND.NAME] table sets them).
+Exit status: 0, or 2 for a bad configuration (reported as FILE:LINE: message), including an
+unknown or wrongly typed plugin parameter and a [KIND.NAME] table for no plugin found.
 )";
 
 nlohmann::json toJson(const plugin::OptionValue& value)
@@ -47,8 +49,12 @@ int runConfig(int argc, char** argv)
     }
     rejectExtraArguments(options, "config");
     const plugin::Config config = loadToolConfig(options);
-    const plugin::PluginRegistry registry = plugin::discoverPlugins(config);
+    plugin::PluginRegistry registry = plugin::discoverPlugins(config);
     config.validate(registry);
+    // Makes one object of every available plugin and applies its [KIND.NAME] table: throws
+    // FILE:LINE for an unknown key or a wrong type (exit status 2).
+    const std::vector<plugin::PluginParameters> parameters =
+        plugin::describePluginParameters(registry, config);
 
     if (options.json)
     {
@@ -67,6 +73,26 @@ int runConfig(int argc, char** argv)
             nlohmann::json value = originJson(path.origin);
             value["path"] = path.path.string();
             result["plugin_paths"].push_back(value);
+        }
+        result["plugin_parameters"] = nlohmann::json::array();
+        for (const plugin::PluginParameters& plugin : parameters)
+        {
+            nlohmann::json entry;
+            entry["kind"] = plugin.kind;
+            entry["name"] = plugin.name;
+            entry["available"] = plugin.available;
+            entry["error"] = plugin.error.empty() ? nlohmann::json() : nlohmann::json(plugin.error);
+            entry["parameters"] = nlohmann::json::array();
+            for (const plugin::PluginParameter& parameter : plugin.parameters)
+            {
+                nlohmann::json value = originJson(parameter.origin);
+                value["name"] = parameter.info.name;
+                value["value"] = toJson(parameter.info.value);
+                value["default"] = toJson(parameter.info.defaultValue);
+                value["description"] = parameter.info.description;
+                entry["parameters"].push_back(value);
+            }
+            result["plugin_parameters"].push_back(entry);
         }
         std::cout << result.dump(2) << '\n';
         return 0;
@@ -87,6 +113,22 @@ int runConfig(int argc, char** argv)
         std::cout << "  (none)\n";
     for (const plugin::PluginPathEntry& path : config.pluginPaths())
         std::cout << "  " << path.path.string() << "  # " << path.origin.toString() << '\n';
+    std::cout << "\nplugin parameters ([KIND.NAME] tables):\n";
+    for (const plugin::PluginParameters& plugin : parameters)
+    {
+        std::cout << "  [" << plugin.kind << "." << plugin.name << "]";
+        if (!plugin.error.empty())
+            std::cout << "  (not available: " << plugin.error << ")";
+        else if (plugin.parameters.empty())
+            std::cout << "  (no parameters)";
+        std::cout << '\n';
+        for (const plugin::PluginParameter& parameter : plugin.parameters)
+            std::cout << "    " << std::left << std::setw(34)
+                      << (parameter.info.name + " = " +
+                          plugin::optionToString(parameter.info.value))
+                      << "  # " << parameter.origin.toString() << ": " << parameter.info.description
+                      << '\n';
+    }
     return 0;
 }
 

@@ -105,7 +105,8 @@ int runIk(int argc, char** argv)
     if (solverName.empty())
         solverName = "jacobian";
     plugin::PluginRegistry registry = plugin::discoverPlugins(config);
-    std::shared_ptr<ik::IkSolverPlugin> solver = registry.create<ik::IkSolverPlugin>(solverName);
+    std::shared_ptr<ik::IkSolverPlugin> solver =
+        plugin::createConfigured<ik::IkSolverPlugin>(registry, config, solverName);
 
     VirtualRobot::RobotPtr robot = VirtualRobot::RobotIO::loadRobot(file, VirtualRobot::RobotIO::eStructure);
     const model::RobotModel& model = robot->model();

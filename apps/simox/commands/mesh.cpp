@@ -47,10 +47,11 @@ int runMesh(int argc, char** argv)
                          " arguments (simox mesh --help)");
     const plugin::Config config = loadToolConfig(options);
     plugin::PluginRegistry registry = plugin::discoverPlugins(config);
-    geometry::MeshLoaderSet loaders = geometry::MeshLoaderSet::withPlugins(registry);
+    geometry::MeshLoaderSet loaders = geometry::MeshLoaderSet::withPlugins(registry, config);
     const std::string preferred = config.backend(geometry::MeshLoader::kPluginKind);
     if (!preferred.empty() && registry.contains(geometry::MeshLoader::kPluginKind, preferred))
-        loaders.prepend(registry.create<geometry::MeshLoader>(preferred));
+        loaders.prepend(
+            plugin::createConfigured<geometry::MeshLoader>(registry, config, preferred));
 
     const std::filesystem::path file = options.rest.front();
     const geometry::MeshLoadResult result = loaders.load(file);

@@ -17,7 +17,7 @@
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/visualization/camera.hpp>
 #include <simox/visualization/image.hpp>
-#include <simox/visualization/scene_drawing.hpp>
+#include <VirtualRobot/Visualization/SceneDrawing.h>
 #include <simox/visualization/visualization_backend.hpp>
 
 #include <charconv>
@@ -177,7 +177,7 @@ int runRender(int argc, char** argv)
         backendName = "osg";
     plugin::PluginRegistry registry = plugin::discoverPlugins(config);
     std::shared_ptr<visualization::VisualizationBackend> backend =
-        registry.create<visualization::VisualizationBackend>(backendName);
+        plugin::createConfigured<visualization::VisualizationBackend>(registry, config, backendName);
 
     // render() (guardedCall) rethrows plugin errors as exceptions made here, so they outlive the plugin.
     const visualization::Image image = backend->render(content, view, renderOptions);

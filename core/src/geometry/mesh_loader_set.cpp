@@ -2,6 +2,7 @@
 #include <simox/geometry/obj_loader.hpp>
 #include <simox/geometry/stl_loader.hpp>
 
+#include <simox/plugin/plugin_options.hpp>
 #include <simox/plugin/plugin_registry.hpp>
 
 #include <VirtualRobot/VirtualRobotException.h>
@@ -41,19 +42,33 @@ MeshLoaderSet::MeshLoaderSet(std::vector<std::shared_ptr<const MeshLoader>> load
 
 MeshLoaderSet MeshLoaderSet::withPlugins(plugin::PluginRegistry& registry)
 {
-    MeshLoaderSet set;
+    return withPlugins(registry, plugin::Config());
+}
+
+MeshLoaderSet MeshLoaderSet::withPlugins(plugin::PluginRegistry& registry,
+                                         const plugin::Config& config)
+{
+    auto stl = std::make_shared<StlLoader>();
+    auto obj = std::make_shared<ObjLoader>();
+    plugin::applyOptions(*stl, config);
+    plugin::applyOptions(*obj, config);
+    MeshLoaderSet set(std::vector<std::shared_ptr<const MeshLoader>>{stl, obj});
     for (const std::string& name : registry.names(MeshLoader::kPluginKind))
     {
         if (set.find(name) != nullptr)
             continue;
+        std::shared_ptr<MeshLoader> loader;
         try
         {
-            set.add(registry.create<MeshLoader>(name));
+            loader = registry.create<MeshLoader>(name);
         }
         catch (const VirtualRobot::VirtualRobotException&)
         {
             // Recorded as refused by the registry; the other loaders still work.
+            continue;
         }
+        plugin::applyOptions(*loader, config, name);
+        set.add(std::move(loader));
     }
     return set;
 }

@@ -205,6 +205,17 @@ std::string Config::backend(const std::string& kind) const
     return entry != nullptr ? std::get<std::string>(entry->value) : std::string();
 }
 
+std::map<std::string, ConfigEntry> Config::optionEntries(const std::string& kind,
+                                                         const std::string& backend) const
+{
+    const std::string prefix = kind + "." + backend + ".";
+    std::map<std::string, ConfigEntry> result;
+    for (auto it = entries_.lower_bound(prefix);
+         it != entries_.end() && it->first.rfind(prefix, 0) == 0; ++it)
+        result[it->first.substr(prefix.size())] = it->second;
+    return result;
+}
+
 std::map<std::string, OptionValue> Config::options(const std::string& kind,
                                                    const std::string& backend) const
 {
@@ -244,13 +255,9 @@ void Config::validate(const PluginRegistry& registry) const
         const std::string& backend = std::get<std::string>(entry.value);
         if (registry.contains(kind, backend))
             continue;
-        std::string message = "unknown " + kind + " backend \"" + backend +
-                              "\"; backends found for " + kind + ": " +
-                              joined(registry.names(kind));
-        for (const PluginInfo& info : registry.plugins())
-            if (!info.loaded() && info.kind == kind && info.name == backend)
-                message += "; " + info.file + " provides it but was refused: " + info.reason;
-        fail(entry.origin, message);
+        fail(entry.origin, "unknown " + kind + " backend \"" + backend + "\"; backends found for " +
+                               kind + ": " + joined(registry.names(kind)) +
+                               registry.refusalsFor(kind, backend));
     }
 }
 

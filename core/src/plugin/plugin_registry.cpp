@@ -65,6 +65,28 @@ struct PluginRegistry::Impl
         return nullptr;
     }
 
+    /// "; FILE was refused: REASON" for each refusal that may explain a missing kind/name: files
+    /// that declared it, and files refused before their descriptor could be read whose file name
+    /// contains the name (simox_add_plugin names them libsimox-KIND-NAME.so). Caller holds the
+    /// mutex.
+    std::string refusals(const std::string& kind, const std::string& name) const
+    {
+        std::string text;
+        for (const Entry& entry : entries)
+        {
+            if (entry.info.loaded())
+                continue;
+            if (entry.info.kind == kind && entry.info.name == name)
+                text += "; " + entry.info.file + " was refused: " + entry.info.reason;
+            else if (entry.info.name.empty() && !name.empty() &&
+                     std::filesystem::path(entry.info.file).filename().string().find(name) !=
+                         std::string::npos)
+                text += "; " + entry.info.file +
+                        " (by its file name, maybe that plugin) was refused: " + entry.info.reason;
+        }
+        return text;
+    }
+
     /// Records `entry`, or refuses it when its name is taken. Caller holds the mutex.
     PluginInfo add(Entry entry)
     {
@@ -216,6 +238,12 @@ bool PluginRegistry::contains(const std::string& kind, const std::string& name) 
     return impl_->findLoaded(kind, name) != nullptr;
 }
 
+std::string PluginRegistry::refusalsFor(const std::string& kind, const std::string& name) const
+{
+    std::lock_guard lock(impl_->mutex);
+    return impl_->refusals(kind, name);
+}
+
 PluginRegistry::Instance PluginRegistry::createInstance(const std::string& kind,
                                                         const std::string& name)
 {
@@ -223,10 +251,8 @@ PluginRegistry::Instance PluginRegistry::createInstance(const std::string& kind,
     const Impl::Entry* found = impl_->findLoaded(kind, name);
     if (found == nullptr)
     {
-        std::string message = "no " + kind + " plugin named '" + name + "'";
-        for (const Impl::Entry& entry : impl_->entries)
-            if (!entry.info.loaded() && entry.info.kind == kind && entry.info.name == name)
-                message += "; " + entry.info.file + " was refused: " + entry.info.reason;
+        std::string message =
+            "no " + kind + " plugin named '" + name + "'" + impl_->refusals(kind, name);
         std::string available;
         for (const Impl::Entry& entry : impl_->entries)
             if (entry.info.loaded() && entry.info.kind == kind)

@@ -7,6 +7,7 @@ target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/plugin_discovery.cpp
   ${CMAKE_CURRENT_LIST_DIR}/builtin_plugins.cpp
   ${CMAKE_CURRENT_LIST_DIR}/config.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/plugin_options.cpp
   ${CMAKE_CURRENT_LIST_DIR}/library_pinning.cpp)
 target_link_libraries(simox-core PUBLIC Boost::headers PRIVATE Boost::filesystem tomlplusplus::tomlplusplus)
 target_compile_definitions(simox-core PRIVATE SIMOX_BUILD_LIBRARY_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")

@@ -100,6 +100,15 @@ constexpr double kTouching = 1e-9;
 class BulletBackend final : public CollisionBackend
 {
   public:
+    /// Parameters ([collision.bullet]): margin.
+    BulletBackend()
+    {
+        declareParam("margin",
+                     "collision margin (mm): objects closer than this collide, added to every "
+                     "request's security margin",
+                     margin_, {0.0, 1e6});
+    }
+
     std::string name() const override { return "bullet"; }
 
   protected:
@@ -136,10 +145,10 @@ class BulletBackend final : public CollisionBackend
         CollisionResult result;
         if (!ma.boxes() || !mb.boxes())
             return result;
-        if (request.securityMargin > 0.0)
+        const double margin = request.securityMargin + margin_;
+        if (margin > 0.0)
         {
-            result.collision = search(ma, poseA, mb, poseB, request.securityMargin).distance <=
-                               request.securityMargin;
+            result.collision = search(ma, poseA, mb, poseB, margin).distance <= margin;
             return result;
         }
         const btTransform ta = toBullet(poseA);
@@ -209,6 +218,8 @@ class BulletBackend final : public CollisionBackend
     }
 
   private:
+    double margin_ = 0.0;
+
     /// Branch and bound over both box trees, B's boxes mapped into A's frame; stops once a pair
     /// at or below `stopAt` is found.
     static DistanceResult search(const BulletModel& ma, const Eigen::Isometry3d& poseA,

@@ -60,6 +60,21 @@ std::shared_ptr<fcl::CollisionGeometryd> meshGeometry(const geometry::TriMesh& m
 class FclBackend final : public CollisionBackend
 {
   public:
+    /// Parameters ([collision.fcl]): native_primitives, distance_relative_error,
+    /// distance_absolute_error.
+    FclBackend()
+    {
+        declareParam("native_primitives",
+                     "boxes, spheres and cylinders as FCL shapes (false: tessellated meshes)",
+                     nativePrimitives_);
+        declareParam("distance_relative_error",
+                     "distance queries may stop within this fraction of the true distance",
+                     relativeError_, {0.0, 1.0});
+        declareParam("distance_absolute_error",
+                     "distance queries may stop within this many mm of the true distance",
+                     absoluteError_, {0.0, 1e9});
+    }
+
     std::string name() const override { return "fcl"; }
 
   protected:
@@ -75,6 +90,8 @@ class FclBackend final : public CollisionBackend
     std::shared_ptr<const CollisionModel>
     doCreatePrimitiveModel(const std::vector<geometry::PlacedPrimitive>& primitives) const override
     {
+        if (!nativePrimitives_)
+            return doCreateModel(geometry::tessellate(primitives));
         auto model = std::make_shared<FclModel>();
         for (const geometry::PlacedPrimitive& primitive : primitives)
         {
@@ -107,7 +124,7 @@ class FclBackend final : public CollisionBackend
         CollisionResult result;
         if (request.securityMargin > 0.0)
         {
-            const DistanceResult d = distanceOf(ma, poseA, mb, poseB, false);
+            const DistanceResult d = distanceOf(ma, poseA, mb, poseB, false, true);
             result.collision = d.distance <= request.securityMargin;
             return result;
         }
@@ -143,10 +160,14 @@ class FclBackend final : public CollisionBackend
                               const CollisionModel& b, const Eigen::Isometry3d& poseB,
                               const DistanceRequest&) const override
     {
-        return distanceOf(asFcl(a), poseA, asFcl(b), poseB, true);
+        return distanceOf(asFcl(a), poseA, asFcl(b), poseB, true, false);
     }
 
   private:
+    bool nativePrimitives_ = true;
+    double relativeError_ = 0.0;
+    double absoluteError_ = 0.0;
+
     /// For two meshes FCL names the intersecting triangles (b1, b2): a common point of those
     /// two is a witness on both surfaces, far cheaper than a second (collision) traversal.
     static bool commonPointOfMeshes(const FclPart& pa, const Eigen::Isometry3d& poseA,
@@ -176,12 +197,18 @@ class FclBackend final : public CollisionBackend
         return true;
     }
 
-    static DistanceResult distanceOf(const FclModel& ma, const Eigen::Isometry3d& poseA,
-                                     const FclModel& mb, const Eigen::Isometry3d& poseB,
-                                     bool nearestPoints)
+    /// `exact`: ignore the configured error bounds (a security-margin test must not be fooled).
+    DistanceResult distanceOf(const FclModel& ma, const Eigen::Isometry3d& poseA,
+                              const FclModel& mb, const Eigen::Isometry3d& poseB,
+                              bool nearestPoints, bool exact) const
     {
         DistanceResult result;
         fcl::DistanceRequestd fclRequest(nearestPoints);
+        if (!exact)
+        {
+            fclRequest.rel_err = relativeError_;
+            fclRequest.abs_err = absoluteError_;
+        }
         for (const FclPart& pa : ma.parts)
             for (const FclPart& pb : mb.parts)
             {

@@ -9,6 +9,7 @@
 #include <simox/geometry/primitives.hpp>
 #include <simox/geometry/tri_mesh.hpp>
 #include <simox/plugin/guarded_call.hpp>
+#include <simox/plugin/parameters.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -71,8 +72,11 @@ struct DistanceResult
 ///
 /// Non-virtual public calls wrap the virtual do* hooks so that an exception from a backend
 /// reaches the caller as a VirtualRobotException naming the backend. Queries are const and
-/// must be safe to call from several threads at once.
-class CollisionBackend : public std::enable_shared_from_this<CollisionBackend>
+/// must be safe to call from several threads at once. Backends declare their settings with
+/// declareParam (plugin::Parameterized); a config's [collision.NAME] table sets them before the
+/// first model is made.
+class CollisionBackend : public std::enable_shared_from_this<CollisionBackend>,
+                         public plugin::Parameterized<CollisionBackend>
 {
   public:
     static constexpr const char* kPluginKind = "collision";

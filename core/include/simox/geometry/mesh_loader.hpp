@@ -4,6 +4,7 @@
 #include <simox/core/diagnostics.hpp>
 #include <simox/core/export.hpp>
 #include <simox/geometry/tri_mesh.hpp>
+#include <simox/plugin/parameters.hpp>
 
 #include <cstdint>
 #include <filesystem>
@@ -57,12 +58,14 @@ struct MeshLoadResult
 };
 
 /// Reads mesh files of some formats. Implementations are stateless or guard their state, so one
-/// loader may be used from several threads.
-class SIMOX_CORE_EXPORT MeshLoader
+/// loader may be used from several threads. Loaders declare their settings with declareParam
+/// (plugin::Parameterized), set from a config's [mesh-loader.NAME] table.
+class SIMOX_CORE_EXPORT MeshLoader : public plugin::Parameterized<MeshLoader>
 {
 public:
     static constexpr const char* kPluginKind = "mesh-loader";
 
+    MeshLoader() = default;
     virtual ~MeshLoader();
 
     /// The name configs select the loader by ("stl", "obj", "coin", "assimp").

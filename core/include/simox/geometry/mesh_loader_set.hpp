@@ -10,6 +10,7 @@
 namespace simox::plugin
 {
 class PluginRegistry;
+class Config;
 } // namespace simox::plugin
 
 namespace simox::geometry
@@ -32,6 +33,11 @@ public:
     /// loaded, in discovery order (a plugin named like a loader already present is skipped).
     /// A plugin whose factory fails is left out; the registry records why.
     static MeshLoaderSet withPlugins(plugin::PluginRegistry& registry);
+
+    /// withPlugins(registry) with each loader's [mesh-loader.NAME] options from `config` applied
+    /// (built-ins included). An unknown or wrongly typed option throws VirtualRobotException
+    /// `FILE:LINE: mesh-loader 'NAME' ...`; a plugin whose factory fails is still left out.
+    static MeshLoaderSet withPlugins(plugin::PluginRegistry& registry, const plugin::Config& config);
 
     void add(std::shared_ptr<const MeshLoader> loader);
     void prepend(std::shared_ptr<const MeshLoader> loader);

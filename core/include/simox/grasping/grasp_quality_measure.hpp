@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <simox/plugin/guarded_call.hpp>
+#include <simox/plugin/parameters.hpp>
 #include <string>
 #include <vector>
 
@@ -32,12 +33,14 @@ struct GraspQualityResult
     bool forceClosure = false;
 };
 
-/// Plugin kind "grasp-quality": rates a set of contacts.
-class GraspQualityMeasure
+/// Plugin kind "grasp-quality": rates a set of contacts. Measures declare their settings with
+/// declareParam (plugin::Parameterized), set from a config's [grasp-quality.NAME] table.
+class GraspQualityMeasure : public plugin::Parameterized<GraspQualityMeasure>
 {
   public:
     static constexpr const char* kPluginKind = "grasp-quality";
 
+    GraspQualityMeasure() = default;
     virtual ~GraspQualityMeasure() = default;
 
     virtual std::string name() const = 0;

@@ -3,11 +3,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <simox/model/robot_data.hpp>
 #include <simox/model/robot_model.hpp>
 #include <simox/plugin/guarded_call.hpp>
+#include <simox/plugin/parameters.hpp>
 #include <string>
 #include <vector>
 
@@ -62,24 +63,70 @@ struct IkResult
     std::string message;
 };
 
+/// Limits a config may impose on every problem a solver gets, over the problem's own values
+/// (declared by solvers that iterate with declareProblemParams). 0 keeps the problem's value.
+struct IkProblemOverrides
+{
+    /// Replaces IkProblem::maxIterations when > 0.
+    int maxIterations = 0;
+    /// Replace IkProblem::positionTolerance (mm) / orientationTolerance (rad) when > 0.
+    double positionTolerance = 0.0;
+    double orientationTolerance = 0.0;
+
+    bool any() const
+    {
+        return maxIterations > 0 || positionTolerance > 0.0 || orientationTolerance > 0.0;
+    }
+};
+
 /// Plugin kind "ik-solver": solves an IkProblem. Solving is const: one solver may serve many
-/// threads.
-class IkSolverPlugin
+/// threads; set parameters (plugin::Parameterized) before sharing it.
+class IkSolverPlugin : public plugin::Parameterized<IkSolverPlugin>
 {
   public:
     static constexpr const char* kPluginKind = "ik-solver";
 
+    IkSolverPlugin() = default;
     virtual ~IkSolverPlugin() = default;
 
     virtual std::string name() const = 0;
 
     IkResult solve(const IkProblem& problem) const
     {
-        return plugin::guardedCall(kPluginKind, name(), [&] { return doSolve(problem); });
+        if (!overrides_.any())
+            return plugin::guardedCall(kPluginKind, name(), [&] { return doSolve(problem); });
+        IkProblem limited = problem;
+        if (overrides_.maxIterations > 0)
+            limited.maxIterations = overrides_.maxIterations;
+        if (overrides_.positionTolerance > 0.0)
+            limited.positionTolerance = overrides_.positionTolerance;
+        if (overrides_.orientationTolerance > 0.0)
+            limited.orientationTolerance = overrides_.orientationTolerance;
+        return plugin::guardedCall(kPluginKind, name(), [&] { return doSolve(limited); });
     }
+
+    const IkProblemOverrides& problemOverrides() const { return overrides_; }
 
   protected:
     virtual IkResult doSolve(const IkProblem& problem) const = 0;
+
+    /// Declares max_iterations, position_tolerance and orientation_tolerance, which replace the
+    /// problem's values when set (> 0); for solvers that iterate towards a tolerance.
+    void declareProblemParams()
+    {
+        declareParam("max_iterations",
+                     "iteration budget of every solve over all attempts (0: the problem's)",
+                     overrides_.maxIterations, {0.0, 1e9});
+        declareParam("position_tolerance",
+                     "position error (mm) that counts as reached (0: the problem's)",
+                     overrides_.positionTolerance, {0.0, 1e9});
+        declareParam("orientation_tolerance",
+                     "orientation error (rad) that counts as reached (0: the problem's)",
+                     overrides_.orientationTolerance, {0.0, 3.2});
+    }
+
+  private:
+    IkProblemOverrides overrides_;
 };
 
 } // namespace simox::ik

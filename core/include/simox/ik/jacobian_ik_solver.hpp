@@ -12,6 +12,17 @@ namespace simox::ik
 class SIMOX_CORE_EXPORT JacobianIkSolver : public IkSolverPlugin
 {
   public:
+    /// Parameters ([ik-solver.jacobian]): step_size, stall_steps, and max_iterations,
+    /// position_tolerance, orientation_tolerance over the problem's (declareProblemParams).
+    JacobianIkSolver()
+    {
+        declareParam("step_size", "largest fraction of the pose error corrected per step", stepSize,
+                     {1e-6, 1.0});
+        declareParam("stall_steps", "steps without progress before an attempt restarts", stallSteps,
+                     {1.0, 1e9});
+        declareProblemParams();
+    }
+
     std::string name() const override { return "jacobian"; }
 
     kinematics::InverseMethod method = kinematics::InverseMethod::SVDDamped;

@@ -86,6 +86,10 @@ class SIMOX_CORE_EXPORT Config
     std::map<std::string, OptionValue> options(const std::string& kind,
                                                const std::string& backend) const;
 
+    /// options() with the origin of each value, for messages that name FILE:LINE.
+    std::map<std::string, ConfigEntry> optionEntries(const std::string& kind,
+                                                     const std::string& backend) const;
+
     /// The entry for a dotted key, or nullptr.
     const ConfigEntry* find(const std::string& key) const;
 

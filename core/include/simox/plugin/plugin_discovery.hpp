@@ -5,6 +5,7 @@
 #include <memory>
 #include <simox/core/export.hpp>
 #include <simox/plugin/config.hpp>
+#include <simox/plugin/plugin_options.hpp>
 #include <simox/plugin/plugin_registry.hpp>
 #include <string>
 #include <vector>
@@ -36,8 +37,9 @@ SIMOX_CORE_EXPORT void registerBuiltinPlugins(PluginRegistry& registry);
 /// Does not validate the config against it; call config.validate(registry) for that.
 SIMOX_CORE_EXPORT PluginRegistry discoverPlugins(const Config& config);
 
-/// A new object of the backend the config selects for Interface's kind. Throws a
-/// VirtualRobotException when no backend is selected or it cannot be created.
+/// A new object of the backend the config selects for Interface's kind, with the config's
+/// [KIND.NAME] options applied (createConfigured). Throws a VirtualRobotException when no
+/// backend is selected, it cannot be created or an option is unknown or of the wrong type.
 template <class Interface>
 std::shared_ptr<Interface> createSelected(PluginRegistry& registry, const Config& config)
 {
@@ -46,7 +48,7 @@ std::shared_ptr<Interface> createSelected(PluginRegistry& registry, const Config
         throw VirtualRobot::VirtualRobotException(std::string("no ") + Interface::kPluginKind +
                                                   " backend is selected; set [" +
                                                   Interface::kPluginKind + "] backend = \"...\"");
-    return registry.create<Interface>(backend);
+    return createConfigured<Interface>(registry, config, backend);
 }
 
 } // namespace simox::plugin

@@ -48,6 +48,11 @@ class SIMOX_CORE_EXPORT PluginRegistry
 
     bool contains(const std::string& kind, const std::string& name) const;
 
+    /// The refusals that may explain why `kind`/`name` is missing, for error messages: each
+    /// refused file that declared that kind and name, and each refused before its descriptor
+    /// could be read whose file name contains `name`, as "; FILE was refused: REASON" (or "").
+    std::string refusalsFor(const std::string& kind, const std::string& name) const;
+
     /// A new object from the loaded plugin `name` of Interface's kind. Throws a
     /// VirtualRobotException naming the plugin, its file and the reason when there is no such
     /// plugin or its factory fails (the plugin is then recorded as refused).

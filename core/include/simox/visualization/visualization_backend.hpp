@@ -1,6 +1,7 @@
 #pragma once
 
 #include <simox/plugin/guarded_call.hpp>
+#include <simox/plugin/parameters.hpp>
 #include <simox/visualization/camera.hpp>
 #include <simox/visualization/draw_list.hpp>
 #include <simox/visualization/image.hpp>
@@ -26,22 +27,28 @@ struct RenderOptions
 ///
 /// render() may be called from any thread; a backend serialises its GL work internally if it
 /// must. It throws VirtualRobotException (naming the plugin) when no GL context can be had.
-class VisualizationBackend
+///
+/// Backends declare their settings with declareParam (plugin::Parameterized), set from a
+/// config's [visualization.NAME] table.
+class VisualizationBackend : public plugin::Parameterized<VisualizationBackend>
 {
   public:
     static constexpr const char* kPluginKind = "visualization";
 
+    VisualizationBackend() = default;
     virtual ~VisualizationBackend() = default;
 
     virtual std::string name() const = 0;
 
     Image render(const DrawList& content, const Camera& camera, const RenderOptions& options)
     {
-        return plugin::guardedCall(kPluginKind, name(), [&] { return doRender(content, camera, options); });
+        return plugin::guardedCall(kPluginKind, name(),
+                                   [&] { return doRender(content, camera, options); });
     }
 
   protected:
-    virtual Image doRender(const DrawList& content, const Camera& camera, const RenderOptions& options) = 0;
+    virtual Image doRender(const DrawList& content, const Camera& camera,
+                           const RenderOptions& options) = 0;
 };
 
 } // namespace simox::visualization

@@ -28,19 +28,27 @@ Eigen::Isometry3d toIsometry(const Eigen::Matrix4f& pose)
 std::shared_ptr<const simox::collision::CollisionBackend>
 createBackend(const std::string& name, const simox::plugin::Config& config)
 {
+    // The [collision.NAME] options reach the backend (createConfigured / applyOptions).
     if (name == "pqp")
-        return std::make_shared<const simox::collision::PqpBackend>();
+    {
+        auto pqp = std::make_shared<simox::collision::PqpBackend>();
+        simox::plugin::applyOptions(*pqp, config, name);
+        return pqp;
+    }
     simox::plugin::PluginRegistry registry = simox::plugin::discoverPlugins(config);
     if (!registry.contains(simox::collision::CollisionBackend::kPluginKind, name))
     {
         std::string found;
         for (const std::string& n : registry.names(simox::collision::CollisionBackend::kPluginKind))
             found += (found.empty() ? "" : ", ") + n;
-        throw VirtualRobotException("collision backend '" + name +
-                                    "' is not available (found: " + found + ")");
+        throw VirtualRobotException(
+            "collision backend '" + name +
+            "' is not available (found: " + (found.empty() ? std::string("(none)") : found) + ")" +
+            registry.refusalsFor(simox::collision::CollisionBackend::kPluginKind, name));
     }
     // The returned object keeps its plugin library loaded (PluginRegistry::create).
-    return registry.create<simox::collision::CollisionBackend>(name);
+    return simox::plugin::createConfigured<simox::collision::CollisionBackend>(registry, config,
+                                                                               name);
 }
 
 void appendModel(std::vector<CollisionModelPtr>& models, const SceneObjectPtr& object)

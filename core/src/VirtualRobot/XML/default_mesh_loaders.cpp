@@ -32,7 +32,7 @@ const DefaultLoadSettings& defaultLoadSettings()
             if (const simox::plugin::ConfigEntry* strict = config.find("mesh-loader.strict"))
                 s.strict = std::get<bool>(strict->value);
             simox::plugin::PluginRegistry registry = simox::plugin::discoverPlugins(config);
-            s.loaders = simox::geometry::MeshLoaderSet::withPlugins(registry);
+            s.loaders = simox::geometry::MeshLoaderSet::withPlugins(registry, config);
         }
         catch (const VirtualRobotException& e)
         {

@@ -13,6 +13,24 @@ namespace simox::ik
 class SIMOX_IK_LM_EXPORT LmIkSolver : public IkSolverPlugin
 {
   public:
+    /// Parameters ([ik-solver.lm]): radian_weight, initial_damping, stall_iterations,
+    /// stall_factor, and max_iterations, position_tolerance, orientation_tolerance over the
+    /// problem's (declareProblemParams).
+    LmIkSolver()
+    {
+        declareParam("radian_weight", "millimetres that weigh like one radian of orientation error",
+                     radianWeight, {1e-9, 1e9});
+        declareParam("initial_damping",
+                     "initial damping relative to the largest diagonal entry of J^T J",
+                     initialDamping, {1e-12, 1e6});
+        declareParam("stall_iterations",
+                     "iterations without a cost decrease by stall_factor before a restart",
+                     stallIterations, {1.0, 1e9});
+        declareParam("stall_factor", "cost ratio that counts as progress", stallFactor,
+                     {1e-6, 1.0});
+        declareProblemParams();
+    }
+
     std::string name() const override { return "lm"; }
 
     /// Millimetres that count like one radian of orientation error. 100 is the tolerance ratio
