@@ -92,3 +92,92 @@ endif()
 
 run(${WORK_DIR}/consumer/sdk_query)
 message(STATUS "${run_output}")
+
+# Like run(), but expecting exit status 2 (bad input) and returning stderr in run_error.
+function(run_refused)
+  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE status
+    OUTPUT_VARIABLE output ERROR_VARIABLE error)
+  if(NOT status EQUAL 2)
+    message(FATAL_ERROR "expected exit status 2, got ${status}: ${ARGN}\n${output}${error}")
+  endif()
+  set(run_error "${error}" PARENT_SCOPE)
+endfunction()
+function(expect_in text expected what)
+  string(FIND "${text}" "${expected}" index)
+  if(index LESS 0)
+    message(FATAL_ERROR "${what}: expected to find\n  ${expected}\ngot\n${text}")
+  endif()
+endfunction()
+
+# The installed demo reads the installed data (PREFIX/share/simox), not the source tree's.
+if(NOT EXISTS ${prefix}/share/simox/scenes/demo_scene.xml)
+  message(FATAL_ERROR "the install lacks share/simox/scenes/demo_scene.xml")
+endif()
+run(${prefix}/bin/simox demo)
+expect_in("${run_output}" "from ${prefix}/share/simox/scenes/demo_scene.xml" "simox demo")
+
+# A plugin installed as docs/plugins.md says: INSTALL_DESTINATION ${SIMOX_PLUGIN_INSTALL_DIR},
+# with DESTDIR as a packager does. Its files land under DESTDIR + the Simox prefix (not the
+# system prefix), and once in place Simox finds it without SIMOX_PLUGIN_PATH.
+run(${CMAKE_COMMAND} -S ${SIMOX_SOURCE_DIR}/tests/plugins/sdk_installed_plugin
+  -B ${WORK_DIR}/installed-plugin ${configure_options}
+  -DSIMOX_TEMPLATE_DIR=${prefix}/share/simox/sdk/template)
+include(${WORK_DIR}/installed-plugin/simox_paths.cmake)
+if(NOT found_plugin_install_dir STREQUAL "${prefix}/lib/simox/plugins" OR
+   NOT found_include_dir STREQUAL "${prefix}/include")
+  message(FATAL_ERROR "SimoxConfig.cmake points outside its prefix ${prefix}: "
+    "SIMOX_PLUGIN_INSTALL_DIR=${found_plugin_install_dir} SIMOX_INCLUDE_DIR=${found_include_dir}")
+endif()
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/installed-plugin -j2)
+set(ENV{DESTDIR} ${WORK_DIR}/stage)
+run(${CMAKE_COMMAND} --install ${WORK_DIR}/installed-plugin)
+unset(ENV{DESTDIR})
+set(staged ${WORK_DIR}/stage${prefix}/lib/simox/plugins/libsimox-planner-my-planner.so)
+if(NOT EXISTS ${staged})
+  file(GLOB_RECURSE staged_files LIST_DIRECTORIES false ${WORK_DIR}/stage/*)
+  message(FATAL_ERROR "DESTDIR install did not put the plugin at ${staged}; it installed: ${staged_files}")
+endif()
+# The package unpacked at its destination.
+file(COPY ${staged} DESTINATION ${prefix}/lib/simox/plugins)
+
+unset(ENV{SIMOX_PLUGIN_PATH})
+file(WRITE ${WORK_DIR}/config/select-installed.toml [=[
+[planner]
+backend = "my-planner"
+
+[planner.my-planner]
+my_option = 2.5
+]=])
+set(ENV{SIMOX_CONFIG} ${WORK_DIR}/config/select-installed.toml)
+run(${prefix}/bin/simox plugins --json)
+string(JSON selected_planner GET "${run_output}" selected planner)
+expect_in("${run_output}" "${prefix}/lib/simox/plugins/libsimox-planner-my-planner.so" "simox plugins")
+if(NOT selected_planner STREQUAL "my-planner")
+  message(FATAL_ERROR "the installed plugin is not selected: ${selected_planner}")
+endif()
+# simox config lists the plugin's parameter with its value and origin.
+run(${prefix}/bin/simox config)
+expect_in("${run_output}" "[planner.my-planner]" "simox config")
+expect_in("${run_output}" "my_option = 2.5" "simox config")
+expect_in("${run_output}" "# ${WORK_DIR}/config/select-installed.toml:5: what it changes" "simox config")
+expect_in("${run_output}" "max_iterations = 0" "simox config (the jacobian solver's parameters)")
+
+# An unknown or wrongly typed plugin parameter is bad input: exit 2, FILE:LINE, plugin, key.
+file(WRITE ${WORK_DIR}/config/unknown-key.toml "[planner.my-planner]\nmy_opton = 2.5\n")
+set(ENV{SIMOX_CONFIG} ${WORK_DIR}/config/unknown-key.toml)
+run_refused(${prefix}/bin/simox config)
+expect_in("${run_error}" "${WORK_DIR}/config/unknown-key.toml:2: planner 'my-planner' has no parameter 'my_opton'; it has: my_option" "simox config, unknown key")
+file(WRITE ${WORK_DIR}/config/wrong-type.toml "[planner.my-planner]\nmy_option = \"big\"\n")
+set(ENV{SIMOX_CONFIG} ${WORK_DIR}/config/wrong-type.toml)
+run_refused(${prefix}/bin/simox config)
+expect_in("${run_error}" "${WORK_DIR}/config/wrong-type.toml:2: planner 'my-planner' parameter 'my_option': expected a float, got string \"big\"" "simox config, wrong type")
+
+# Selecting a plugin that was refused names the refused file and why.
+file(MAKE_DIRECTORY ${WORK_DIR}/broken-plugins)
+file(WRITE ${WORK_DIR}/broken-plugins/libsimox-collision-ghost.so "not a library\n")
+set(ENV{SIMOX_PLUGIN_PATH} ${WORK_DIR}/broken-plugins)
+file(WRITE ${WORK_DIR}/config/select-refused.toml "[collision]\nbackend = \"ghost\"\n")
+set(ENV{SIMOX_CONFIG} ${WORK_DIR}/config/select-refused.toml)
+run_refused(${prefix}/bin/simox config)
+expect_in("${run_error}" "select-refused.toml:2: unknown collision backend \"ghost\"" "selecting a refused plugin")
+expect_in("${run_error}" "${WORK_DIR}/broken-plugins/libsimox-collision-ghost.so (by its file name, maybe that plugin) was refused: not a loadable library" "selecting a refused plugin")
