@@ -43,8 +43,9 @@ class SIMOX_CORE_EXPORT DifferentialIK : public JacobiProvider
     float getErrorRotation(RobotNodePtr tcp = {});
     bool checkTolerances() override;
 
-    /// Gradient descent from the current configuration (step, minimum change, steps). The robot
-    /// keeps the result (the best configuration seen when it fails).
+    /// Gradient descent from the current configuration (step, minimum change, steps), the
+    /// engine's kinematics::solveDifferentialIk. The robot keeps the result; when it fails, with
+    /// checkImprovements(true) that is the best configuration seen, else the last one.
     bool solveIK(float stepSize = 0.2f, float minChange = 0.0f, int maxSteps = 50);
     bool computeSteps(float stepSize, float minChange, int maxNStep) { return solveIK(stepSize, minChange, maxNStep); }
     void checkImprovements(bool enable) { checkImprovements_ = enable; }
