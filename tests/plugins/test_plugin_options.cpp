@@ -9,6 +9,7 @@
 #include <simox/collision/pqp_backend.hpp>
 #include <simox/core/exception.hpp>
 #include <simox/geometry/mesh_loader.hpp>
+#include <simox/geometry/mesh_loader_set.hpp>
 #include <simox/grasping/grasp_quality_measure.hpp>
 #include <simox/ik/ik_solver_plugin.hpp>
 #include <simox/ik/jacobian_ik_solver.hpp>
@@ -395,4 +396,15 @@ TEST(PluginOptions, DescribeListsParametersWithValuesAndOrigins)
     EXPECT_EQ(errorOf([&] { plugin::describePluginParameters(registry, configFrom(bad)); }),
               bad.string() + ":2: ik-solver 'jacobian' parameter 'stall_steps': expected an "
                              "integer in [1, 1000000000], got boolean true");
+}
+
+TEST(PluginOptions, MeshLoaderSetsApplyTheLoaderTablesBuiltInsIncluded)
+{
+    plugin::PluginRegistry registry;
+    const plugin::Config none;
+    EXPECT_NE(simox::geometry::MeshLoaderSet::withPlugins(registry, none).find("stl"), nullptr);
+    const auto file = writeConfig("stl.toml", "[mesh-loader.stl]\nweld = false\n");
+    EXPECT_EQ(
+        errorOf([&] { simox::geometry::MeshLoaderSet::withPlugins(registry, configFrom(file)); }),
+        file.string() + ":2: mesh-loader 'stl' has no parameter 'weld'; it has: (none)");
 }
