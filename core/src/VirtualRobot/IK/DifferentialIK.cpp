@@ -10,6 +10,21 @@ namespace VirtualRobot
 {
 namespace kin = simox::kinematics;
 
+namespace
+{
+// The manual's selection is passed to the engine by value (static_cast<unsigned>(mode)).
+constexpr bool sameSelection(IKSolver::CartesianSelection a, kin::CartesianSelection b)
+{
+    return static_cast<unsigned>(a) == static_cast<unsigned>(b);
+}
+} // namespace
+static_assert(sameSelection(IKSolver::X, kin::X) && sameSelection(IKSolver::Y, kin::Y) &&
+                  sameSelection(IKSolver::Z, kin::Z) &&
+                  sameSelection(IKSolver::Position, kin::Position) &&
+                  sameSelection(IKSolver::Orientation, kin::Orientation) &&
+                  sameSelection(IKSolver::All, kin::All),
+              "IKSolver::CartesianSelection must equal simox::kinematics::CartesianSelection");
+
 DifferentialIK::DifferentialIK(RobotNodeSetPtr rns, RobotNodePtr coordSystem, InverseJacobiMethod invJacMethod,
                                float invParameter)
     : JacobiProvider(std::move(rns), invJacMethod), invParameter_(invParameter)
