@@ -22,5 +22,6 @@ int runDemo(int argc, char** argv);
 int runMesh(int argc, char** argv);
 int runIk(int argc, char** argv);
 int runRender(int argc, char** argv);
+int runCollide(int argc, char** argv);
 
 } // namespace simox::tool

@@ -24,6 +24,8 @@ const Command kCommands[] = {
     {"ik", "inverse kinematics of a node set for a TCP pose (ik-solver plugins)", simox::tool::runIk},
     {"render", "PNG picture of a robot, object or scene, offscreen (visualization plugins)",
      simox::tool::runRender},
+    {"collide", "colliding pairs and minimum distance of a robot or a scene (collision world)",
+     simox::tool::runCollide},
 };
 
 void printHelp(std::ostream& out)

@@ -1,7 +1,8 @@
 // bench_collision_world [--json] [--queries N] [--backend NAME] [--case NAME]
 //
 // The collision world on three problems, each at 1 and 2 threads:
-//   armar_self          ArmarIII, every checked self pair (the matrix applied)
+//   armar_self          ArmarIII, every checked self pair (the matrix from the model applied)
+//   armar_self_sampled  the same, less the pairs that never or always collided in 2,000 samples
 //   armar_arm_vs_torso  ArmarIII's right arm + hand against its torso + head
 //   panda_shelf         the Panda's 9 boxes against the 5 shelf boards (../shared/bench/planning)
 // Per query: first-hit collision and minimum distance, pose update (forward kinematics not
@@ -18,6 +19,7 @@
 #include <VirtualRobot/XML/SceneIO.h>
 #include <simox/collision/collision_world.hpp>
 #include <simox/collision/pqp_backend.hpp>
+#include <simox/collision/sample_allowed_pairs.hpp>
 #include <simox/model/kinematics.hpp>
 #include <simox/plugin/config.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
@@ -82,6 +84,7 @@ struct Row
     double fclCollisionNs = 0, fclDistanceNs = 0;
     std::size_t colliding = 0, fclColliding = 0;
     std::size_t pairs = 0, bodies = 0;
+    double collisionTests = 0, distanceTests = 0; ///< narrowphase calls per query (1 thread)
 };
 
 #ifdef SIMOX_BENCH_RAW_FCL
@@ -227,22 +230,31 @@ fclGeometry(const collision::CollisionWorld& world)
 }
 #endif
 
-/// Runs `query(i, thread)` for every configuration, split over `threads` threads; returns the
-/// per-query times and the wall-clock time.
+/// Runs `query(i, thread)` for every configuration, each thread on its own contiguous block
+/// (no shared counter, no shared cache lines between threads), `rounds` times over, so that a
+/// run of short queries outlasts starting the threads; returns the per-query times and the
+/// wall-clock time.
 template <class Query>
-std::pair<std::vector<double>, double> timeQueries(std::size_t count, int threads, Query&& query)
+std::pair<std::vector<double>, double> timeQueries(std::size_t count, int threads, Query&& query,
+                                                   std::size_t rounds = 1)
 {
-    std::vector<double> times(count);
-    std::atomic<std::size_t> next{0};
+    std::vector<std::vector<double>> times(static_cast<std::size_t>(threads));
     const Clock::time_point wall = Clock::now();
     auto work = [&](int thread)
     {
-        for (std::size_t i = next++; i < count; i = next++)
-        {
-            const Clock::time_point start = Clock::now();
-            query(i, thread);
-            times[i] = nsSince(start);
-        }
+        const std::size_t begin =
+            count * static_cast<std::size_t>(thread) / static_cast<std::size_t>(threads);
+        const std::size_t end =
+            count * static_cast<std::size_t>(thread + 1) / static_cast<std::size_t>(threads);
+        std::vector<double>& mine = times[static_cast<std::size_t>(thread)];
+        mine.reserve((end - begin) * rounds);
+        for (std::size_t round = 0; round < rounds; ++round)
+            for (std::size_t i = begin; i < end; ++i)
+            {
+                const Clock::time_point start = Clock::now();
+                query(i, thread);
+                mine.push_back(nsSince(start));
+            }
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t)
@@ -250,7 +262,11 @@ std::pair<std::vector<double>, double> timeQueries(std::size_t count, int thread
     work(0);
     for (std::thread& thread : pool)
         thread.join();
-    return {times, nsSince(wall)};
+    const double wallNs = nsSince(wall);
+    std::vector<double> all;
+    for (const std::vector<double>& mine : times)
+        all.insert(all.end(), mine.begin(), mine.end());
+    return {all, wallNs};
 }
 
 Row measure(const Problem& problem, int threads)
@@ -262,44 +278,76 @@ Row measure(const Problem& problem, int threads)
     row.bodies = problem.pairs.bodies().size();
     const std::size_t n = problem.configurations.size();
     const collision::CollisionWorld& world = *problem.world;
-    std::vector<collision::WorldScratch> scratch(static_cast<std::size_t>(threads));
-    std::vector<char> hits(n, 0);
-    auto [collisionTimes, collisionWall] =
-        timeQueries(n, threads,
-                    [&](std::size_t i, int t)
-                    {
-                        hits[i] = world.inCollision(problem.configurations[i], &problem.pairs,
-                                                    scratch[static_cast<std::size_t>(t)])
-                                      ? 1
-                                      : 0;
-                    });
-    row.colliding = static_cast<std::size_t>(std::count(hits.begin(), hits.end(), 1));
+    // Per thread: its scratch and its count, apart from the other thread's cache lines.
+    struct alignas(64) PerThread
+    {
+        collision::WorldScratch scratch;
+        std::size_t hits = 0;
+    };
+    std::vector<PerThread> perThread(static_cast<std::size_t>(threads));
+    // Enough rounds that a short query's run lasts far longer than starting a thread.
+    const std::size_t collisionRounds =
+        std::max<std::size_t>(1, 50000 / std::max<std::size_t>(1, n));
+    const std::size_t distanceRounds = 2;
+    auto [collisionTimes, collisionWall] = timeQueries(
+        n, threads,
+        [&](std::size_t i, int t)
+        {
+            PerThread& mine = perThread[static_cast<std::size_t>(t)];
+            mine.hits +=
+                world.inCollision(problem.configurations[i], &problem.pairs, mine.scratch) ? 1 : 0;
+        },
+        collisionRounds);
+    for (const PerThread& mine : perThread)
+        row.colliding += mine.hits;
+    row.colliding /= collisionRounds;
     collision::WorldDistanceRequest request;
     request.scope.pairs = &problem.pairs;
-    auto [distanceTimes, distanceWall] =
-        timeQueries(n, threads,
-                    [&](std::size_t i, int t)
-                    {
-                        (void)world.distance(problem.configurations[i], request,
-                                             scratch[static_cast<std::size_t>(t)]);
-                    });
+    auto [distanceTimes, distanceWall] = timeQueries(
+        n, threads,
+        [&](std::size_t i, int t)
+        {
+            (void)world.distance(problem.configurations[i], request,
+                                 perThread[static_cast<std::size_t>(t)].scratch);
+        },
+        distanceRounds);
+    if (threads == 1)
+    {
+        // How much of the work is narrowphase: backend calls per query, first hit and distance.
+        collision::WorldCollisionRequest first;
+        first.scope.pairs = &problem.pairs;
+        collision::WorldScratch scratch;
+        for (const model::RobotData& data : problem.configurations)
+        {
+            row.collisionTests +=
+                static_cast<double>(world.collide(data, first, scratch).narrowphaseTests);
+            row.distanceTests +=
+                static_cast<double>(world.distance(data, request, scratch).narrowphaseTests);
+        }
+        row.collisionTests /= static_cast<double>(n);
+        row.distanceTests /= static_cast<double>(n);
+    }
     row.collisionNs = median(collisionTimes);
     row.distanceNs = median(distanceTimes);
-    row.collisionPerSecond = 1e9 * static_cast<double>(n) / collisionWall;
-    row.distancePerSecond = 1e9 * static_cast<double>(n) / distanceWall;
+    row.collisionPerSecond = 1e9 * static_cast<double>(n * collisionRounds) / collisionWall;
+    row.distancePerSecond = 1e9 * static_cast<double>(n * distanceRounds) / distanceWall;
 #ifdef SIMOX_BENCH_RAW_FCL
     const auto geometry = fclGeometry(world);
     std::vector<std::unique_ptr<FclManagers>> managers;
     for (int t = 0; t < threads; ++t)
         managers.push_back(std::make_unique<FclManagers>(problem, geometry));
-    std::vector<char> fclHits(n, 0);
-    auto fclCollision = timeQueries(n, threads,
-                                    [&](std::size_t i, int t)
-                                    {
-                                        FclManagers& m = *managers[static_cast<std::size_t>(t)];
-                                        m.place(problem.configurations[i]);
-                                        fclHits[i] = m.collide() ? 1 : 0;
-                                    });
+    constexpr std::size_t kFclRounds = 3; // warm caches, as the world's many rounds have them
+    std::vector<std::size_t> fclHits(static_cast<std::size_t>(threads) * 16,
+                                     0); // a cache line apart
+    auto fclCollision = timeQueries(
+        n, threads,
+        [&](std::size_t i, int t)
+        {
+            FclManagers& m = *managers[static_cast<std::size_t>(t)];
+            m.place(problem.configurations[i]);
+            fclHits[static_cast<std::size_t>(t) * 16] += m.collide() ? 1 : 0;
+        },
+        kFclRounds);
     auto fclDistance = timeQueries(n, threads,
                                    [&](std::size_t i, int t)
                                    {
@@ -309,7 +357,9 @@ Row measure(const Problem& problem, int threads)
                                    });
     row.fclCollisionNs = median(fclCollision.first);
     row.fclDistanceNs = median(fclDistance.first);
-    row.fclColliding = static_cast<std::size_t>(std::count(fclHits.begin(), fclHits.end(), 1));
+    for (std::size_t count : fclHits)
+        row.fclColliding += count;
+    row.fclColliding /= kFclRounds;
 #endif
     return row;
 }
@@ -369,12 +419,23 @@ armarProblems(const std::filesystem::path& shared,
     const std::vector<model::RobotData> configurations =
         randomConfigurations(*robot, queries, 2024);
     Problem self{"armar_self", world, world->allPairs(), configurations};
+    // The same with the pairs that never or always collided in 2,000 other samples allowed, as
+    // a MoveIt setup would save them (computed here, not read from a file).
+    collision::AllowedPairSampling sampling;
+    sampling.samples = 2000;
+    sampling.seed = 77;
+    collision::CollisionWorldBuilder sampledBuilder(backend);
+    sampledBuilder.setRobot(robot);
+    sampledBuilder.allowSampled(collision::sampleAllowedPairs(*world, sampling));
+    const collision::CollisionWorldPtr sampledWorld = sampledBuilder.build();
+    Problem sampledSelf{"armar_self_sampled", sampledWorld, sampledWorld->allPairs(),
+                        configurations};
     Problem arm{"armar_arm_vs_torso", world,
                 world->pairsBetween(world->bodiesOfNodes(nodeNames(
                                         *robot, {"RightArmColModel", "RightHandColModel"})),
                                     world->bodiesOfNodes(nodeNames(*robot, {"TorsoHeadColModel"}))),
                 configurations};
-    return {self, arm};
+    return {self, sampledSelf, arm};
 }
 
 std::vector<Problem>
@@ -485,10 +546,12 @@ int main(int argc, char** argv)
                 "%.0f, "
                 "\"distance_ns_median\": %.0f, \"collision_queries_per_s\": %.0f, "
                 "\"distance_queries_per_s\": %.0f, \"fcl_manager_collision_ns_median\": %.0f, "
-                "\"fcl_manager_distance_ns_median\": %.0f, \"fcl_manager_colliding\": %zu}%s\n",
+                "\"fcl_manager_distance_ns_median\": %.0f, \"fcl_manager_colliding\": %zu, "
+                "\"narrowphase_per_collision\": %.2f, \"narrowphase_per_distance\": %.2f}%s\n",
                 r.name.c_str(), backend->name().c_str(), r.threads, r.pairs, r.bodies, queries,
                 r.colliding, r.collisionNs, r.distanceNs, r.collisionPerSecond, r.distancePerSecond,
-                r.fclCollisionNs, r.fclDistanceNs, r.fclColliding, i + 1 < rows.size() ? "," : "");
+                r.fclCollisionNs, r.fclDistanceNs, r.fclColliding, r.collisionTests,
+                r.distanceTests, i + 1 < rows.size() ? "," : "");
         }
         std::cout << "]\n";
         if (!json)
@@ -503,11 +566,12 @@ int main(int argc, char** argv)
                             r.fclCollisionNs > 0 ? r.collisionNs / r.fclCollisionNs : 0.0,
                             r.fclDistanceNs > 0 ? r.distanceNs / r.fclDistanceNs : 0.0,
                             r.collisionPerSecond, r.distancePerSecond);
-            std::printf("colliding configurations (world / fcl manager):");
+            std::printf("colliding configurations (world / fcl manager), narrowphase calls per "
+                        "first-hit / distance query:\n");
             for (const Row& r : rows)
                 if (r.threads == 1)
-                    std::printf(" %s %zu / %zu;", r.name.c_str(), r.colliding, r.fclColliding);
-            std::printf("\n");
+                    std::printf("  %-20s %zu / %zu, %.2f / %.2f\n", r.name.c_str(), r.colliding,
+                                r.fclColliding, r.collisionTests, r.distanceTests);
         }
         return 0;
     }

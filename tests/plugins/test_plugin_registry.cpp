@@ -84,9 +84,12 @@ TEST_F(PluginRegistryWithFixtures, RefusesAWrongPluginAbi)
 {
     const PluginInfo info = recordFor(registry.plugins(), fixture("wrong_abi.so"));
     EXPECT_EQ(info.status, PluginStatus::Refused);
-    EXPECT_NE(info.reason.find(
-                  "ABI mismatch: the plugin has plugin ABI version 1001, this Simox expects 1"),
-              std::string::npos)
+    // The fixture's descriptor carries this Simox's ABI version + 1000.
+    const std::string expected = "ABI mismatch: the plugin has plugin ABI version " +
+                                 std::to_string(simox::plugin::kPluginAbiVersion + 1000) +
+                                 ", this Simox expects " +
+                                 std::to_string(simox::plugin::kPluginAbiVersion);
+    EXPECT_NE(info.reason.find(expected), std::string::npos)
         << info.reason;
     EXPECT_TRUE(info.name.empty()) << "nothing past abiVersion may be trusted";
 }

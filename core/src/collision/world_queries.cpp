@@ -78,11 +78,10 @@ void CollisionWorld::checkQuery(const model::RobotData& data, const WorldQuerySc
     if (scope.objectPoses && scope.objectPoses->size() != objectBodies_.size())
         throw Exception("collision world query: expected " + std::to_string(objectBodies_.size()) +
                         " object poses, got " + std::to_string(scope.objectPoses->size()));
-    if (scope.pairs && !scope.pairs->empty() &&
-        scope.pairs->bodies().back() >= static_cast<BodyIndex>(bodies_.size()))
-        throw Exception("collision world query: the pair set belongs to a larger world (" +
-                        std::to_string(scope.pairs->bodies().back() + 1) +
-                        " bodies, this one has " + std::to_string(bodies_.size()) + ")");
+    if (scope.pairs && scope.pairs->worldBodies() != bodies_.size())
+        throw Exception("collision world query: expected a pair set of this world (" +
+                        std::to_string(bodies_.size()) + " bodies), got one made for " +
+                        std::to_string(scope.pairs->worldBodies()) + " bodies");
 }
 
 void CollisionWorld::placeBodies(const PairSet& pairs, const model::RobotData& data,
@@ -129,19 +128,54 @@ WorldCollisionResult CollisionWorld::collide(const model::RobotData& data,
     narrow.maxContacts = std::max<std::size_t>(1, request.maxContactsPerPair);
 
     WorldCollisionResult result;
+    auto narrowphase = [&](BodyIndex a, BodyIndex b)
+    {
+        ++result.narrowphaseTests;
+        return backend_->collide(*bodies_[a].model, scratch.poses[a], *bodies_[b].model,
+                                 scratch.poses[b], narrow);
+    };
+    auto record = [&](BodyIndex a, BodyIndex b, CollisionResult& hit)
+    {
+        scratch.rememberHit({a, b});
+        result.collision = true;
+        result.pairs.emplace_back(a, b);
+        if (request.computeContacts)
+            result.contacts.push_back({{a, b}, std::move(hit.contacts)});
+    };
+    // The recent hits first; those tried and missed are skipped by the broadphase below.
+    std::array<BodyPair, WorldScratch::kRecentHits> tried;
+    std::size_t triedCount = 0;
+    if (request.stopAtFirst)
+        for (std::size_t i = 0; i < scratch.recentCount; ++i)
+        {
+            const BodyPair pair = scratch.recentHits[i];
+            if (pair.second >= bodies_.size() || !pairs.contains(pair.first, pair.second) ||
+                !boxesOverlap(scratch, pair.first, pair.second))
+                continue;
+            CollisionResult hit = narrowphase(pair.first, pair.second);
+            if (hit.collision)
+            {
+                record(pair.first, pair.second, hit);
+                return result;
+            }
+            tried[triedCount++] = pair;
+        }
+    auto triedAlready = [&](const BodyPair& pair)
+    {
+        for (std::size_t i = 0; i < triedCount; ++i)
+            if (tried[i] == pair)
+                return true;
+        return false;
+    };
     forEachOverlappingPair(pairs, scratch,
                            [&](BodyIndex a, BodyIndex b)
                            {
-                               ++result.narrowphaseTests;
-                               CollisionResult hit =
-                                   backend_->collide(*bodies_[a].model, scratch.poses[a],
-                                                     *bodies_[b].model, scratch.poses[b], narrow);
+                               if (triedCount != 0 && triedAlready({a, b}))
+                                   return true;
+                               CollisionResult hit = narrowphase(a, b);
                                if (!hit.collision)
                                    return true;
-                               result.collision = true;
-                               result.pairs.emplace_back(a, b);
-                               if (request.computeContacts)
-                                   result.contacts.push_back({{a, b}, std::move(hit.contacts)});
+                               record(a, b, hit);
                                return !request.stopAtFirst;
                            });
     if (result.pairs.size() > 1)

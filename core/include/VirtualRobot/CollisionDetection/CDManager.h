@@ -16,7 +16,8 @@ namespace VirtualRobot
 class SIMOX_CORE_EXPORT CDManager
 {
   public:
-    /// Uses `checker`, or the global collision checker when null.
+    /// Uses `checker`, or when null a checker of its own with the backend the user's
+    /// configuration selects (simox.toml, SIMOX_CONFIG; pqp by default), not the global one.
     explicit CDManager(CollisionCheckerPtr checker = nullptr);
 
     void addCollisionModel(const SceneObjectSetPtr& set);
@@ -52,6 +53,9 @@ class SIMOX_CORE_EXPORT CDManager
     };
     /// Every pair to check: the explicit ones, then the sets against each other.
     std::vector<GroupPair> allPairs() const;
+    /// allPairs() as the checker's model lists.
+    std::vector<std::pair<std::vector<CollisionModelPtr>, std::vector<CollisionModelPtr>>>
+    modelLists() const;
 
     CollisionCheckerPtr checker_;
     std::vector<Group> sets_;

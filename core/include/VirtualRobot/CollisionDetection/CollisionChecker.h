@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 #include <simox/collision/collision_backend.hpp>
+#include <simox/collision/collision_world.hpp>
 #include <simox/core/export.hpp>
 #include <string>
 #include <unordered_map>
@@ -67,6 +68,14 @@ class SIMOX_CORE_EXPORT CollisionChecker
     bool checkCollision(const SceneObjectPtr& object, const SceneObjectSetPtr& objects);
     bool checkCollision(const SceneObjectPtr& object, const RobotNodeSetPtr& set);
 
+    /// Two lists of models: a pair is one model of the first and one of the second.
+    using ModelListPair = std::pair<std::vector<CollisionModelPtr>, std::vector<CollisionModelPtr>>;
+    /// Whether any pair of any of the list pairs collides: one broadphase over all of them.
+    bool checkCollision(const std::vector<ModelListPair>& lists);
+    /// The minimum distance over every pair of the list pairs; p1 on a first-list model.
+    float calculateDistance(const std::vector<ModelListPair>& lists, Eigen::Vector3f& p1,
+                            Eigen::Vector3f& p2);
+
     /// Shortest distance between the two surfaces (0 when they touch or overlap); p1 and p2
     /// receive the closest points on model1 and model2 (global frame, mm).
     float calculateDistance(const CollisionModelPtr& model1, const CollisionModelPtr& model2,
@@ -94,13 +103,32 @@ class SIMOX_CORE_EXPORT CollisionChecker
     /// The backend's model of `model`'s mesh (cached), for engine-level queries.
     std::shared_ptr<const simox::collision::CollisionModel>
     getBackendModel(const CollisionModelPtr& model);
+    /// The backend's model of a mesh (cached), e.g. as a collision world's model source.
+    std::shared_ptr<const simox::collision::CollisionModel>
+    getBackendModel(const std::shared_ptr<const simox::geometry::TriMesh>& mesh);
 
   private:
     struct CachedModel
     {
         std::weak_ptr<const simox::geometry::TriMesh> mesh;
         std::shared_ptr<const simox::collision::CollisionModel> model;
+        simox::geometry::AxisAlignedBox bounds;
     };
+    /// Lists of models as a collision world of free bodies, and the pairs to check.
+    struct ModelQuery
+    {
+        simox::collision::CollisionWorldPtr world;
+        simox::collision::PairSet pairs;
+        /// Per pair: whether its first body is on the first list's side.
+        std::unordered_map<std::uint64_t, bool> straight;
+        std::uint64_t key(const simox::collision::BodyPair& pair) const
+        {
+            return (static_cast<std::uint64_t>(pair.first) << 32) | pair.second;
+        }
+    };
+    ModelQuery modelQuery(const std::vector<ModelListPair>& lists);
+    /// The cache entry of `mesh`, built on first use; the caller holds cacheMutex_.
+    const CachedModel& cachedEntry(const std::shared_ptr<const simox::geometry::TriMesh>& mesh);
 
     std::shared_ptr<const simox::collision::CollisionModel>
     backendModel(const std::shared_ptr<const simox::geometry::TriMesh>& mesh);

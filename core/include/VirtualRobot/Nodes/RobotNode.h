@@ -74,6 +74,9 @@ class SIMOX_CORE_EXPORT RobotNode : public SceneObject
 
     std::string toString() const override;
 
+    /// getGlobalPose() as the engine keeps it (double precision, no float round trip).
+    const simox::Pose& globalPose() const;
+
   protected:
     RobotNode(Robot& robot, simox::model::NodeIndex index);
     Robot& robot() const { return *robot_; }

@@ -15,6 +15,7 @@
 #include <simox/model/robot_data.hpp>
 #include <simox/model/robot_model.hpp>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -86,6 +87,8 @@ class SIMOX_CORE_EXPORT PairSet
     }
     bool empty() const { return pairs_.empty(); }
     std::size_t size() const { return pairs_.size(); }
+    /// The number of bodies of the world the set was made for.
+    std::size_t worldBodies() const { return worldBodies_; }
 
   private:
     std::size_t worldBodies_ = 0;
@@ -104,11 +107,28 @@ struct WorldScratch
     std::vector<BodyIndex> order;
     struct Candidate
     {
-        double gap;
+        double gap; ///< the box gap (distance queries sort by it)
         BodyPair pair;
     };
     std::vector<Candidate> candidates;
-    std::vector<BodyPair> overlapping;
+    /// The pairs that collided lately, most recent first: a first-hit query tries them before
+    /// the broadphase, since consecutive queries (a planner's edge, a closing hand, a sampler)
+    /// tend to hit the same few pairs again.
+    static constexpr std::size_t kRecentHits = 8;
+    std::array<BodyPair, kRecentHits> recentHits{};
+    std::size_t recentCount = 0;
+    /// Remembers `pair` as the most recent hit.
+    void rememberHit(const BodyPair& pair)
+    {
+        std::size_t i = 0;
+        while (i < recentCount && recentHits[i] != pair)
+            ++i;
+        if (i == recentCount && recentCount < kRecentHits)
+            ++recentCount;
+        for (std::size_t j = std::min(i, kRecentHits - 1); j > 0; --j)
+            recentHits[j] = recentHits[j - 1];
+        recentHits[0] = pair;
+    }
 };
 
 /// Options of CollisionWorldBuilder: which of the model's link pairs are never checked.

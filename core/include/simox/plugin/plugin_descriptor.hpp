@@ -11,10 +11,11 @@
 namespace simox::plugin
 {
 
-/// Version of the plugin contract: the layout of PluginDescriptor and the calling convention of
-/// its factory. The registry refuses a plugin whose descriptor carries a different value.
-/// Bump it whenever PluginDescriptor or the factory/destroy signatures change.
-constexpr std::uint32_t kPluginAbiVersion = 1;
+/// Version of the plugin contract: the layout of PluginDescriptor, the calling convention of its
+/// factory, and the layout of the plugin interfaces the factories return. The registry refuses a
+/// plugin whose descriptor carries a different value. Bump it whenever one of those changes.
+/// 2: the interfaces derive from plugin::Parameterized (declared parameters).
+constexpr std::uint32_t kPluginAbiVersion = 2;
 
 /// The name of the one symbol a plugin library exports (read with boost::dll).
 constexpr const char* kDescriptorSymbol = "simox_plugin_descriptor";

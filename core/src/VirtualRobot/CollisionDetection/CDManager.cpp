@@ -6,6 +6,7 @@
 #include <VirtualRobot/SceneObjectSet.h>
 #include <VirtualRobot/VirtualRobotException.h>
 #include <limits>
+#include <simox/plugin/config.hpp>
 
 namespace VirtualRobot
 {
@@ -51,7 +52,9 @@ std::vector<CollisionModelPtr> modelsOf(const Group& group)
 } // namespace
 
 CDManager::CDManager(CollisionCheckerPtr checker)
-    : checker_(checker ? std::move(checker) : CollisionChecker::getGlobalCollisionChecker())
+    : checker_(checker ? std::move(checker)
+                       : CollisionChecker::fromConfig(simox::plugin::loadConfig(
+                             simox::plugin::ConfigSearch::fromEnvironment())))
 {
 }
 
@@ -114,29 +117,23 @@ std::vector<CDManager::GroupPair> CDManager::allPairs() const
     return pairs;
 }
 
+std::vector<CollisionChecker::ModelListPair> CDManager::modelLists() const
+{
+    std::vector<CollisionChecker::ModelListPair> lists;
+    for (const GroupPair& pair : allPairs())
+        lists.emplace_back(modelsOf(pair.a), modelsOf(pair.b));
+    return lists;
+}
+
 bool CDManager::isInCollision()
 {
-    for (const GroupPair& pair : allPairs())
-        if (checker_->checkCollision(modelsOf(pair.a), modelsOf(pair.b)))
-            return true;
-    return false;
+    // Every registered pair in one query: one broadphase over all the models.
+    return checker_->checkCollision(modelLists());
 }
 
 float CDManager::getDistance(Eigen::Vector3f& p1, Eigen::Vector3f& p2)
 {
-    float best = std::numeric_limits<float>::infinity();
-    Eigen::Vector3f q1, q2;
-    for (const GroupPair& pair : allPairs())
-    {
-        const float d = checker_->calculateDistance(modelsOf(pair.a), modelsOf(pair.b), q1, q2);
-        if (d < best)
-        {
-            best = d;
-            p1 = q1;
-            p2 = q2;
-        }
-    }
-    return best;
+    return checker_->calculateDistance(modelLists(), p1, p2);
 }
 
 float CDManager::getDistance()

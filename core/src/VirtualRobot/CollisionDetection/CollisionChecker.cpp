@@ -7,7 +7,10 @@
 #include <VirtualRobot/SceneObjectSet.h>
 #include <VirtualRobot/VirtualRobotException.h>
 #include <limits>
+#include <simox/collision/collision_world.hpp>
+#include <simox/collision/plane_contacts.hpp>
 #include <simox/collision/pqp_backend.hpp>
+#include <simox/math/pose.hpp>
 #include <simox/plugin/config.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_registry.hpp>
@@ -18,11 +21,13 @@ namespace VirtualRobot
 namespace
 {
 
-Eigen::Isometry3d toIsometry(const Eigen::Matrix4f& pose)
+/// The model's pose without a round trip through float where the owner keeps doubles (a robot
+/// node's pose comes straight from its robot's RobotData).
+simox::Pose exactPose(const CollisionModel& model)
 {
-    Eigen::Isometry3d result;
-    result.matrix() = pose.cast<double>();
-    return result;
+    if (const auto* node = dynamic_cast<const RobotNode*>(model.getOwner()))
+        return node->globalPose();
+    return simox::math::fromMatrix4f(model.getGlobalPose());
 }
 
 std::shared_ptr<const simox::collision::CollisionBackend>
@@ -136,9 +141,15 @@ CollisionChecker::backendModel(const std::shared_ptr<const simox::geometry::TriM
 const std::shared_ptr<const simox::collision::CollisionModel>&
 CollisionChecker::cachedModel(const std::shared_ptr<const simox::geometry::TriMesh>& mesh)
 {
+    return cachedEntry(mesh).model;
+}
+
+const CollisionChecker::CachedModel&
+CollisionChecker::cachedEntry(const std::shared_ptr<const simox::geometry::TriMesh>& mesh)
+{
     auto found = cache_.find(mesh.get());
     if (found != cache_.end() && !found->second.mesh.expired())
-        return found->second.model;
+        return found->second;
     if (cache_.size() >= pruneAt_)
     {
         for (auto it = cache_.begin(); it != cache_.end();)
@@ -148,8 +159,8 @@ CollisionChecker::cachedModel(const std::shared_ptr<const simox::geometry::TriMe
     // Built under the lock: a model is built once per checker, and builds are rare.
     std::shared_ptr<const simox::collision::CollisionModel> model = backend_->createModel(*mesh);
     CachedModel& entry = cache_[mesh.get()];
-    entry = CachedModel{mesh, std::move(model)};
-    return entry.model;
+    entry = CachedModel{mesh, std::move(model), simox::geometry::computeAABB(*mesh)};
+    return entry;
 }
 
 std::shared_ptr<const simox::collision::CollisionModel>
@@ -158,6 +169,14 @@ CollisionChecker::getBackendModel(const CollisionModelPtr& model)
     if (!model)
         throw VirtualRobotException("CollisionChecker: expected a collision model, got null");
     return backendModel(model->getTriMeshModel());
+}
+
+std::shared_ptr<const simox::collision::CollisionModel>
+CollisionChecker::getBackendModel(const std::shared_ptr<const simox::geometry::TriMesh>& mesh)
+{
+    if (!mesh)
+        throw VirtualRobotException("CollisionChecker: expected a mesh, got null");
+    return backendModel(mesh);
 }
 
 std::pair<const simox::collision::CollisionModel*, const simox::collision::CollisionModel*>
@@ -179,10 +198,7 @@ bool CollisionChecker::checkCollision(const CollisionModelPtr& model1,
     const auto [a, b] = backendModels(model1, model2);
     simox::collision::CollisionRequest request;
     request.securityMargin = securityMargin_;
-    return backend_
-        ->collide(*a, toIsometry(model1->getGlobalPose()), *b, toIsometry(model2->getGlobalPose()),
-                  request)
-        .collision;
+    return backend_->collide(*a, exactPose(*model1), *b, exactPose(*model2), request).collision;
 }
 
 bool CollisionChecker::checkCollision(const SceneObjectPtr& object1, const SceneObjectPtr& object2)
@@ -198,12 +214,18 @@ bool CollisionChecker::checkCollision(const SceneObjectPtr& object1, const Scene
 bool CollisionChecker::checkCollision(const std::vector<CollisionModelPtr>& models1,
                                       const std::vector<CollisionModelPtr>& models2)
 {
-    for (const CollisionModelPtr& a : models1)
-        for (const CollisionModelPtr& b : models2)
-            if (a && b && a != b && !isIgnoredCollisionPair(a->getOwner(), b->getOwner()) &&
-                checkCollision(a, b))
-                return true;
-    return false;
+    return checkCollision(std::vector<ModelListPair>{{models1, models2}});
+}
+
+bool CollisionChecker::checkCollision(const std::vector<ModelListPair>& lists)
+{
+    const ModelQuery query = modelQuery(lists);
+    if (query.pairs.empty())
+        return false;
+    simox::collision::WorldCollisionRequest request;
+    request.scope.pairs = &query.pairs;
+    request.securityMargin = securityMargin_;
+    return query.world->collide(simox::model::RobotData(), request).collision;
 }
 
 bool CollisionChecker::checkCollision(const SceneObjectSetPtr& set1, const SceneObjectSetPtr& set2)
@@ -237,8 +259,8 @@ float CollisionChecker::calculateDistance(const CollisionModelPtr& model1,
                                           Eigen::Vector3f& p2)
 {
     const auto [a, b] = backendModels(model1, model2);
-    const simox::collision::DistanceResult result = backend_->distance(
-        *a, toIsometry(model1->getGlobalPose()), *b, toIsometry(model2->getGlobalPose()), {});
+    const simox::collision::DistanceResult result =
+        backend_->distance(*a, exactPose(*model1), *b, exactPose(*model2), {});
     p1 = result.pointOnA.cast<float>();
     p2 = result.pointOnB.cast<float>();
     return static_cast<float>(result.distance);
@@ -269,22 +291,24 @@ float CollisionChecker::calculateDistance(const std::vector<CollisionModelPtr>& 
                                           const std::vector<CollisionModelPtr>& models2,
                                           Eigen::Vector3f& p1, Eigen::Vector3f& p2)
 {
-    float best = std::numeric_limits<float>::infinity();
-    Eigen::Vector3f q1, q2;
-    for (const CollisionModelPtr& a : models1)
-        for (const CollisionModelPtr& b : models2)
-        {
-            if (!a || !b || a == b || isIgnoredCollisionPair(a->getOwner(), b->getOwner()))
-                continue;
-            const float d = calculateDistance(a, b, q1, q2);
-            if (d < best)
-            {
-                best = d;
-                p1 = q1;
-                p2 = q2;
-            }
-        }
-    return best;
+    return calculateDistance(std::vector<ModelListPair>{{models1, models2}}, p1, p2);
+}
+
+float CollisionChecker::calculateDistance(const std::vector<ModelListPair>& lists,
+                                          Eigen::Vector3f& p1, Eigen::Vector3f& p2)
+{
+    const ModelQuery query = modelQuery(lists);
+    if (query.pairs.empty())
+        return std::numeric_limits<float>::infinity();
+    simox::collision::WorldDistanceRequest request;
+    request.scope.pairs = &query.pairs;
+    const simox::collision::WorldDistanceResult nearest =
+        query.world->distance(simox::model::RobotData(), request);
+    // p1 lies on the model of the first list.
+    const bool straight = query.straight.at(query.key(nearest.pair));
+    p1 = (straight ? nearest.pointOnFirst : nearest.pointOnSecond).cast<float>();
+    p2 = (straight ? nearest.pointOnSecond : nearest.pointOnFirst).cast<float>();
+    return static_cast<float>(nearest.distance);
 }
 
 float CollisionChecker::calculateDistance(const std::vector<CollisionModelPtr>& models1,
@@ -317,22 +341,75 @@ float CollisionChecker::calculateDistance(const SceneObjectPtr& object,
     return calculateDistance(collisionModelsOf(object), collisionModelsOf(objects));
 }
 
+CollisionChecker::ModelQuery CollisionChecker::modelQuery(const std::vector<ModelListPair>& lists)
+{
+    // One free body per model at its current pose; the pairs are one model of each list, less
+    // the pairs a robot's self-collision skips (the engine's rule, isIgnoredCollisionPair).
+    simox::collision::CollisionWorldBuilder builder(backend_);
+    std::unordered_map<const CollisionModel*, long> bodyOf;
+    auto bodyIndex = [&](const CollisionModelPtr& model) -> long
+    {
+        if (!model || model->getTriMeshModel()->empty())
+            return -1;
+        auto found = bodyOf.find(model.get());
+        if (found != bodyOf.end())
+            return found->second;
+        simox::collision::Body body;
+        body.name = std::to_string(bodyOf.size()) + ":" + model->getName();
+        body.kind = simox::collision::BodyKind::Object;
+        body.pose = exactPose(*model);
+        {
+            std::lock_guard<std::mutex> lock(cacheMutex_);
+            const CachedModel& cached = cachedEntry(model->getTriMeshModel());
+            body.model = cached.model;
+            body.localBounds = cached.bounds;
+        }
+        body.mesh = model->getTriMeshModel();
+        const long index = static_cast<long>(builder.addBody(std::move(body)));
+        bodyOf.emplace(model.get(), index);
+        return index;
+    };
+    ModelQuery query;
+    std::vector<simox::collision::BodyPair> pairs;
+    std::vector<std::pair<simox::collision::BodyPair, bool>> orientation;
+    for (const ModelListPair& list : lists)
+        for (const CollisionModelPtr& a : list.first)
+        {
+            const long ia = bodyIndex(a);
+            if (ia < 0)
+                continue;
+            for (const CollisionModelPtr& b : list.second)
+            {
+                const long ib = bodyIndex(b);
+                if (ib < 0 || ib == ia || isIgnoredCollisionPair(a->getOwner(), b->getOwner()))
+                    continue;
+                const simox::collision::BodyPair pair{
+                    static_cast<simox::collision::BodyIndex>(std::min(ia, ib)),
+                    static_cast<simox::collision::BodyIndex>(std::max(ia, ib))};
+                pairs.push_back(pair);
+                orientation.emplace_back(pair, ia < ib);
+            }
+        }
+    query.world = builder.build();
+    query.pairs = simox::collision::PairSet(query.world->numberOfBodies(), std::move(pairs));
+    for (const auto& [pair, straight] : orientation)
+        query.straight.emplace(query.key(pair), straight); // the first listing wins
+    return query;
+}
+
 void CollisionChecker::getContacts(const MathTools::Plane& plane, const CollisionModelPtr& colModel,
                                    std::vector<MathTools::ContactPoint>& points, float maxDist)
 {
     if (!colModel)
         throw VirtualRobotException("getContacts: expected a collision model, got null");
-    const Eigen::Matrix4f pose = colModel->getGlobalPose();
-    for (const Eigen::Vector3f& vertex : colModel->getTriMeshModel()->vertices)
+    for (const simox::collision::Contact& c : simox::collision::planeContacts(
+             *colModel->getTriMeshModel(), exactPose(*colModel), plane.p.cast<double>(),
+             plane.n.cast<double>().normalized(), maxDist))
     {
-        const Eigen::Vector3f global = pose.block<3, 3>(0, 0) * vertex + pose.block<3, 1>(0, 3);
-        if (MathTools::getDistancePointPlane(global, plane) <= maxDist)
-        {
-            MathTools::ContactPoint contact;
-            contact.p = global;
-            contact.n = plane.n;
-            points.push_back(contact);
-        }
+        MathTools::ContactPoint contact;
+        contact.p = c.position.cast<float>();
+        contact.n = plane.n;
+        points.push_back(contact);
     }
 }
 

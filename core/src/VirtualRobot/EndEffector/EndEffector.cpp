@@ -1,6 +1,5 @@
 #include <VirtualRobot/CollisionDetection/CollisionChecker.h>
 #include <VirtualRobot/CollisionDetection/CollisionModel.h>
-#include <VirtualRobot/CollisionDetection/SelfCollisionFilter.h>
 #include <VirtualRobot/EndEffector/EndEffector.h>
 #include <VirtualRobot/EndEffector/EndEffectorActor.h>
 #include <VirtualRobot/Nodes/RobotNode.h>
@@ -11,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <simox/collision/collision_world.hpp>
+#include <simox/math/pose.hpp>
 #include <sstream>
 
 namespace VirtualRobot
@@ -263,47 +264,89 @@ EndEffector::closeActors(const std::vector<SceneObjectPtr>& obstacles, float ste
         closing.push_back(std::move(c));
     }
 
-    auto collide = [&](const SceneObjectPtr& x, const SceneObjectPtr& y)
-    { return checker->checkCollision(x->getCollisionModel(), y->getCollisionModel()); };
-    // The collisions of actor `index` at the current joint values; the obstacle hits are
-    // collected in `hits` (body, obstacle).
+    // The hand as a collision world: the actors' and statics' links, the targets as objects at
+    // their poses; the checker's cache supplies the backend models. The link rule is the set
+    // queries' (adjacent links and IgnoreCollision; rigid pairs are checked).
+    simox::collision::CollisionWorldOptions rules;
+    rules.ignoreRigidPairs = false;
+    simox::collision::CollisionWorldBuilder builder(checker->getBackend(), rules);
+    builder.setModelSource([&checker](const std::shared_ptr<const simox::geometry::TriMesh>& mesh)
+                           { return checker->getBackendModel(mesh); });
+    std::vector<simox::model::NodeIndex> handNodes;
+    for (const ClosingActor& actor : closing)
+        for (const ClosingBody& body : actor.bodies)
+            handNodes.push_back(body.node->getIndex());
+    for (const RobotNodePtr& s : statics)
+        handNodes.push_back(s->getIndex());
+    builder.setRobot(robot_->modelPtr(), handNodes);
+    std::vector<simox::collision::BodyIndex> targetBodies;
+    for (std::size_t t = 0; t < targets.size(); ++t)
+        targetBodies.push_back(
+            builder.addObject("#target " + std::to_string(t) + " " + targets[t]->getName(),
+                              targets[t]->getCollisionModel()->getTriMeshModel(),
+                              simox::math::fromMatrix4f(targets[t]->getGlobalPose())));
+    const simox::collision::CollisionWorldPtr world = builder.build();
+    auto bodyOf = [&](const RobotNodePtr& node)
+    { return static_cast<simox::collision::BodyIndex>(world->linkBody(node->getIndex())); };
+    // Per actor: its bodies against the targets, and against the other actors and the statics
+    // (as the bodies' considerCollisions bits say).
+    std::vector<simox::collision::PairSet> targetPairs, handPairs;
+    for (std::size_t index = 0; index < closing.size(); ++index)
+    {
+        std::vector<simox::collision::BodyIndex> touching, againstActors, againstStatics, others,
+            staticBodies;
+        for (const ClosingBody& body : closing[index].bodies)
+        {
+            if (body.mode != simox::model::ConsiderNone)
+                touching.push_back(bodyOf(body.node));
+            if ((body.mode & simox::model::ConsiderActors) != 0)
+                againstActors.push_back(bodyOf(body.node));
+            if ((body.mode & simox::model::ConsiderStatic) != 0)
+                againstStatics.push_back(bodyOf(body.node));
+        }
+        for (std::size_t other = 0; other < closing.size(); ++other)
+            if (other != index)
+                for (const ClosingBody& body : closing[other].bodies)
+                    others.push_back(bodyOf(body.node));
+        for (const RobotNodePtr& s : statics)
+            staticBodies.push_back(bodyOf(s));
+        const std::size_t n = world->numberOfBodies();
+        targetPairs.push_back(world->pairsBetween(simox::collision::BodyGroup(n, touching),
+                                                  simox::collision::BodyGroup(n, targetBodies)));
+        const simox::collision::PairSet withActors = world->pairsBetween(
+            simox::collision::BodyGroup(n, againstActors), simox::collision::BodyGroup(n, others));
+        const simox::collision::PairSet withStatics =
+            world->pairsBetween(simox::collision::BodyGroup(n, againstStatics),
+                                simox::collision::BodyGroup(n, staticBodies));
+        std::vector<simox::collision::BodyPair> both = withActors.pairs();
+        both.insert(both.end(), withStatics.pairs().begin(), withStatics.pairs().end());
+        handPairs.emplace_back(n, std::move(both));
+    }
+    simox::collision::WorldScratch scratch;
+    // The collisions of actor `index` at the current joint values; the target hits are
+    // collected in `hits` (body, target).
     auto actorCollides =
         [&](std::size_t index, std::vector<std::pair<RobotNodePtr, SceneObjectPtr>>& hits)
     {
         hits.clear();
-        bool collision = false;
-        for (const ClosingBody& body : closing[index].bodies)
+        simox::collision::WorldCollisionRequest request;
+        request.scope.pairs = &targetPairs[index];
+        request.stopAtFirst = false;
+        const simox::collision::WorldCollisionResult result =
+            world->collide(robot_->data(), request, scratch);
+        for (const simox::collision::BodyPair& pair : result.pairs)
         {
-            if (body.mode == simox::model::ConsiderNone)
-                continue;
-            for (const SceneObjectPtr& o : targets)
-                if (collide(body.node, o))
-                {
-                    hits.emplace_back(body.node, o);
-                    collision = true;
-                }
+            const bool firstIsLink =
+                world->body(pair.first).kind == simox::collision::BodyKind::Link;
+            const simox::collision::Body& link =
+                world->body(firstIsLink ? pair.first : pair.second);
+            const simox::collision::Body& target =
+                world->body(firstIsLink ? pair.second : pair.first);
+            hits.emplace_back(nodeAt(link.node), targets[target.objectSlot]);
         }
-        if (collision)
+        if (result.collision)
             return true;
-        for (const ClosingBody& body : closing[index].bodies)
-        {
-            if ((body.mode & simox::model::ConsiderActors) != 0)
-                for (std::size_t other = 0; other < closing.size(); ++other)
-                {
-                    if (other == index)
-                        continue;
-                    for (const ClosingBody& otherBody : closing[other].bodies)
-                        if (!isIgnoredCollisionPair(body.node.get(), otherBody.node.get()) &&
-                            collide(body.node, otherBody.node))
-                            return true;
-                }
-            if ((body.mode & simox::model::ConsiderStatic) != 0)
-                for (const RobotNodePtr& s : statics)
-                    if (s != body.node && !isIgnoredCollisionPair(body.node.get(), s.get()) &&
-                        collide(body.node, s))
-                        return true;
-        }
-        return false;
+        return world->inCollision(robot_->data(), &handPairs[index], scratch);
     };
 
     std::vector<ContactInfo> contacts;

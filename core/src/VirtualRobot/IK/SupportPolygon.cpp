@@ -1,10 +1,12 @@
-#include <VirtualRobot/CollisionDetection/CollisionChecker.h>
+#include <VirtualRobot/CollisionDetection/CollisionModel.h>
 #include <VirtualRobot/IK/SupportPolygon.h>
 #include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/SceneObjectSet.h>
 #include <VirtualRobot/VirtualRobotException.h>
 #include <algorithm>
 #include <limits>
+#include <simox/collision/plane_contacts.hpp>
+#include <simox/math/pose.hpp>
 
 namespace VirtualRobot
 {
@@ -17,28 +19,38 @@ SupportPolygon::SupportPolygon(std::vector<CollisionModelPtr> contactModels)
 }
 
 SupportPolygon::SupportPolygon(const SceneObjectSetPtr& contactModels)
-    : SupportPolygon(contactModels ? contactModels->getCollisionModels() : std::vector<CollisionModelPtr>{})
+    : SupportPolygon(contactModels ? contactModels->getCollisionModels()
+                                   : std::vector<CollisionModelPtr>{})
 {
 }
 
 SupportPolygon::SupportPolygon(const RobotNodeSetPtr& contactModels)
-    : SupportPolygon(contactModels ? contactModels->getCollisionModels() : std::vector<CollisionModelPtr>{})
+    : SupportPolygon(contactModels ? contactModels->getCollisionModels()
+                                   : std::vector<CollisionModelPtr>{})
 {
 }
 
 MathTools::ConvexHull2DPtr SupportPolygon::updateSupportPolygon(float maxFloorDist)
 {
-    const CollisionCheckerPtr checker = CollisionChecker::getGlobalCollisionChecker();
+    // Vertices against the floor plane: no collision backend (and no global checker) needed.
     contacts_.clear();
     for (const CollisionModelPtr& model : models_)
-        checker->getContacts(floor_, model, contacts_, maxFloorDist);
+        for (const simox::collision::Contact& c : simox::collision::planeContacts(
+                 *model->getTriMeshModel(), simox::math::fromMatrix4f(model->getGlobalPose()),
+                 floor_.p.cast<double>(), floor_.n.cast<double>().normalized(), maxFloorDist))
+        {
+            MathTools::ContactPoint contact;
+            contact.p = c.position.cast<float>();
+            contact.n = floor_.n;
+            contacts_.push_back(contact);
+        }
     contacts2D_.clear();
     contacts2D_.reserve(contacts_.size());
     for (const MathTools::ContactPoint& c : contacts_)
         contacts2D_.push_back(MathTools::projectPointToPlane2D(c.p, floor_));
-    std::sort(contacts2D_.begin(), contacts2D_.end(), [](const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
-        return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-    });
+    std::sort(contacts2D_.begin(), contacts2D_.end(),
+              [](const Eigen::Vector2f& a, const Eigen::Vector2f& b)
+              { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
     hull_ = contacts2D_.size() >= 3 ? MathTools::createConvexHull2D(contacts2D_) : nullptr;
     return hull_;
 }

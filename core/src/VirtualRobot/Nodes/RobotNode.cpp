@@ -105,6 +105,11 @@ void RobotNode::setJointValue(float value)
     simox::model::setJointValue(robot_->model(), robot_->data(), index_, value);
 }
 
+const simox::Pose& RobotNode::globalPose() const
+{
+    return robot_->data().globalPose(index_);
+}
+
 Eigen::Matrix4f RobotNode::getGlobalPose() const
 {
     return simox::math::toMatrix4f(robot_->data().globalPose(index_));
