@@ -1,7 +1,7 @@
 #pragma once
 // How the viewer draws the loaded model (the View menu and the grasp panel).
 
-#include <simox/visualization/scene_drawing.hpp>
+#include <VirtualRobot/Visualization/SceneDrawing.h>
 
 namespace simox::viewer
 {

@@ -4,7 +4,7 @@
 
 #include <VirtualRobot/Scene.h>
 #include <VirtualRobot/XML/SceneIO.h>
-#include <simox/visualization/scene_drawing.hpp>
+#include <VirtualRobot/Visualization/SceneDrawing.h>
 
 #include "render_test_support.hpp"
 

@@ -5,7 +5,7 @@
 #include <VirtualRobot/VirtualRobotException.h>
 #include <simox/geometry/primitives.hpp>
 #include <simox/visualization/draw_list.hpp>
-#include <simox/visualization/scene_drawing.hpp>
+#include <VirtualRobot/Visualization/SceneDrawing.h>
 
 #include "render_test_support.hpp"
 

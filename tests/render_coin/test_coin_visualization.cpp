@@ -8,7 +8,7 @@
 #include <simox/geometry/primitives.hpp>
 #include <simox/math/pose.hpp>
 #include <simox/plugins/coin/coin_offscreen.hpp>
-#include <simox/visualization/scene_drawing.hpp>
+#include <VirtualRobot/Visualization/SceneDrawing.h>
 
 #include "render_test_support.hpp"
 

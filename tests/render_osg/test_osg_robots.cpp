@@ -6,7 +6,7 @@
 #include <VirtualRobot/Nodes/RobotNode.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/XML/RobotIO.h>
-#include <simox/visualization/scene_drawing.hpp>
+#include <VirtualRobot/Visualization/SceneDrawing.h>
 
 #include <gtest/gtest.h>
 

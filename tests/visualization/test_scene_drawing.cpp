@@ -9,7 +9,7 @@
 #include <VirtualRobot/CollisionDetection/CollisionModel.h>
 #include <VirtualRobot/Visualization/VisualizationNode.h>
 #include <simox/math/pose.hpp>
-#include <simox/visualization/scene_drawing.hpp>
+#include <VirtualRobot/Visualization/SceneDrawing.h>
 
 #include "shared_data.hpp"
 

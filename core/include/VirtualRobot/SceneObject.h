@@ -5,6 +5,7 @@
 #include <VirtualRobot/VirtualRobot.h>
 #include <memory>
 #include <simox/core/export.hpp>
+#include <simox/visualization/model_drawing.hpp>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,12 @@ namespace VirtualRobot
 class SIMOX_CORE_EXPORT SceneObject : public std::enable_shared_from_this<SceneObject>
 {
   public:
-    enum VisualizationType
-    {
-        Full,         ///< the visual mesh
-        Collision,    ///< the collision mesh
-        CollisionData ///< the collision mesh (Simox draws its triangles; viewers may style it)
-    };
+    /// Which geometry (the engine's drawing speaks the same type).
+    using VisualizationType = simox::visualization::GeometryKind;
+    static constexpr VisualizationType Full = VisualizationType::Full; ///< the visual mesh
+    static constexpr VisualizationType Collision = VisualizationType::Collision; ///< the collision mesh
+    /// The collision mesh (Simox draws its triangles; viewers may style it).
+    static constexpr VisualizationType CollisionData = VisualizationType::CollisionData;
     using Physics = VirtualRobot::Physics;
 
     explicit SceneObject(std::string name, VisualizationNodePtr visualization = {},

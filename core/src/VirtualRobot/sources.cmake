@@ -15,6 +15,7 @@ target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/CollisionDetection/CollisionModel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Visualization/VisualizationNode.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Visualization/Visualization.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Visualization/SceneDrawing.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Obstacle.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ManipulationObject.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Grasping/Grasp.cpp

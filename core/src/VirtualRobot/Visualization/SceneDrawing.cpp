@@ -1,4 +1,4 @@
-#include <simox/visualization/scene_drawing.hpp>
+#include <VirtualRobot/Visualization/SceneDrawing.h>
 
 #include <VirtualRobot/Grasping/Grasp.h>
 #include <VirtualRobot/Grasping/GraspSet.h>
@@ -7,8 +7,8 @@
 #include <VirtualRobot/Obstacle.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/Scene.h>
-#include <VirtualRobot/Visualization/VisualizationNode.h>
 #include <VirtualRobot/VirtualRobotException.h>
+#include <VirtualRobot/Visualization/VisualizationNode.h>
 #include <simox/math/pose.hpp>
 
 namespace simox::visualization
@@ -22,40 +22,23 @@ Eigen::Isometry3d toIsometry(const Eigen::Matrix4f& m)
     return simox::math::fromMatrix4f(m);
 }
 
-void addObjectMesh(DrawList& list, const VirtualRobot::SceneObject& object, const DrawOptions& options,
-                   const std::string& name)
+void addObjectMesh(DrawList& list, const VirtualRobot::SceneObject& object,
+                   const DrawOptions& options, const std::string& name)
 {
-    const VirtualRobot::VisualizationNodePtr node = object.getVisualization(options.mode);
-    if (!node || node->getTriMeshModel()->empty())
-        return;
-    MeshItem item;
-    item.mesh = node->getTriMeshModel();
-    item.pose = toIsometry(node->getGlobalPose());
-    item.style = options.mode == VirtualRobot::SceneObject::CollisionData ? MeshStyle::Wireframe : MeshStyle::Shaded;
-    item.name = name;
-    list.meshes.push_back(std::move(item));
+    if (const VirtualRobot::VisualizationNodePtr node = object.getVisualization(options.mode))
+        addMesh(list, node->getTriMeshModel(), toIsometry(node->getGlobalPose()), options.mode,
+                name);
 }
 
 } // namespace
 
 void addRobot(DrawList& list, const VirtualRobot::Robot& robot, const DrawOptions& options)
 {
-    for (const VirtualRobot::RobotNodePtr& node : robot.getRobotNodes())
-    {
-        addObjectMesh(list, *node, options, robot.getName() + "/" + node->getName());
-        const simox::model::CoordinateAxisSpec& axis = node->getModelNode().coordinateAxis;
-        if (options.allFrames || (options.declaredFrames && axis.enabled))
-        {
-            FrameItem frame;
-            frame.pose = toIsometry(node->getGlobalPose());
-            frame.length = options.frameLength * (axis.enabled ? axis.scaling : 1.0);
-            frame.label = axis.enabled && !axis.text.empty() ? axis.text : node->getName();
-            list.frames.push_back(std::move(frame));
-        }
-    }
+    addRobot(list, robot.model(), robot.data(), options, robot.getName());
 }
 
-void addSceneObject(DrawList& list, const VirtualRobot::SceneObject& object, const DrawOptions& options)
+void addSceneObject(DrawList& list, const VirtualRobot::SceneObject& object,
+                    const DrawOptions& options)
 {
     addObjectMesh(list, object, options, object.getName());
 }
@@ -70,8 +53,8 @@ void addScene(DrawList& list, const VirtualRobot::Scene& scene, const DrawOption
         addSceneObject(list, *object, options);
 }
 
-void addGraspFrames(DrawList& list, const VirtualRobot::GraspSet& grasps, const Eigen::Matrix4f& objectPose,
-                    double frameLength)
+void addGraspFrames(DrawList& list, const VirtualRobot::GraspSet& grasps,
+                    const Eigen::Matrix4f& objectPose, double frameLength)
 {
     for (const VirtualRobot::GraspPtr& grasp : grasps.getGrasps())
     {
@@ -83,8 +66,9 @@ void addGraspFrames(DrawList& list, const VirtualRobot::GraspSet& grasps, const 
     }
 }
 
-void addHandAtGrasp(DrawList& list, const VirtualRobot::EndEffector& eef, const VirtualRobot::Grasp& grasp,
-                    const Eigen::Matrix4f& objectPose, const DrawOptions& options)
+void addHandAtGrasp(DrawList& list, const VirtualRobot::EndEffector& eef,
+                    const VirtualRobot::Grasp& grasp, const Eigen::Matrix4f& objectPose,
+                    const DrawOptions& options)
 {
     const VirtualRobot::RobotPtr robot = eef.getRobot();
     if (!robot)
@@ -105,7 +89,8 @@ void addHandAtGrasp(DrawList& list, const VirtualRobot::EndEffector& eef, const 
         addObjectMesh(list, *node, options, hand->getName() + "/" + node->getName());
 }
 
-void addContacts(DrawList& list, const std::vector<VirtualRobot::EndEffector::ContactInfo>& contacts, double radius,
+void addContacts(DrawList& list,
+                 const std::vector<VirtualRobot::EndEffector::ContactInfo>& contacts, double radius,
                  const geometry::Color& color)
 {
     for (const VirtualRobot::EndEffector::ContactInfo& contact : contacts)
