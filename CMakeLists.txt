@@ -60,6 +60,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(facade)
 add_subdirectory(plugins)
 if(SIMOX_BUILD_APPS)
   add_subdirectory(apps)

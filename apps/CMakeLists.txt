@@ -1,5 +1,8 @@
 file(GLOB SIMOX_APP_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT SIMOX_APP_DIRS)
+# The shared library first: both apps link it.
+list(REMOVE_ITEM SIMOX_APP_DIRS common)
+list(PREPEND SIMOX_APP_DIRS common)
 foreach(dir ${SIMOX_APP_DIRS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

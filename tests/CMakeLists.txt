@@ -3,11 +3,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# simox_add_test(NAME SOURCES ... [LIBS ...]): one GoogleTest executable, its tests discovered by CTest.
+# simox_add_test(NAME SOURCES ... [LIBS ...] [ENGINE_ONLY]): one GoogleTest executable, its tests
+# discovered by CTest. It links the manual's facade (Simox::VirtualRobot) unless ENGINE_ONLY, which
+# links the engine alone: the facade's headers are then not on its include path.
 function(simox_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "ENGINE_ONLY" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} ${SIMOX_SANITIZER_DEFAULTS})
-  target_link_libraries(${name} PRIVATE Simox::core GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  if(ARG_ENGINE_ONLY)
+    target_link_libraries(${name} PRIVATE Simox::core GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  else()
+    target_link_libraries(${name} PRIVATE Simox::VirtualRobot GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  endif()
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     SIMOX_SHARED_DIR="${SIMOX_SHARED_DIR}"

@@ -19,14 +19,11 @@ add_library(simox-viewer-ui STATIC
   eef_panel.cpp
   grasp_panel.cpp
   main_window.cpp
-  screenshot_run.cpp
-  # The file-kind detection the simox tool uses (robot / object / scene).
-  ${PROJECT_SOURCE_DIR}/apps/simox/commands/model_files.cpp
-  # --set, --mode and sizes read as the simox tool reads them.
-  ${PROJECT_SOURCE_DIR}/apps/simox/option_values.cpp)
+  screenshot_run.cpp)
 set_target_properties(simox-viewer-ui PROPERTIES AUTOMOC ON)
-target_include_directories(simox-viewer-ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/simox)
-target_link_libraries(simox-viewer-ui PUBLIC Simox::core Simox::osg-qt Simox::visualization-osg)
+target_include_directories(simox-viewer-ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The file-kind detection, --set, --mode and sizes read as the simox tool reads them.
+target_link_libraries(simox-viewer-ui PUBLIC simox-app-common Simox::VirtualRobot Simox::osg-qt Simox::visualization-osg)
 simox_project_target(simox-viewer-ui)
 
 add_executable(simox-viewer main.cpp ${SIMOX_SANITIZER_DEFAULTS})

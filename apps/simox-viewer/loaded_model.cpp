@@ -1,6 +1,6 @@
 #include "loaded_model.hpp"
 
-#include "commands/model_files.hpp"
+#include "model_files.hpp"
 
 #include <VirtualRobot/EndEffector/EndEffector.h>
 #include <VirtualRobot/Grasping/Grasp.h>
@@ -9,7 +9,7 @@
 #include <VirtualRobot/Obstacle.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/Scene.h>
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <VirtualRobot/XML/ObjectIO.h>
 #include <VirtualRobot/XML/RobotIO.h>
 #include <VirtualRobot/XML/SceneIO.h>
@@ -107,7 +107,7 @@ void LoadedModel::setJointValue(const std::string& nodeName, float value)
         }
         searched += (searched.empty() ? "" : ", ") + robot->getName();
     }
-    throw VirtualRobot::VirtualRobotException(
+    throw simox::Exception(
         "no robot node '" + nodeName + "' in " +
         (searched.empty() ? std::string("a model without robots") : "robot(s) " + searched));
 }

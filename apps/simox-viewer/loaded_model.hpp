@@ -3,6 +3,7 @@
 
 #include "view_settings.hpp"
 
+#include <VirtualRobot/VirtualRobotException.h>
 #include <VirtualRobot/VirtualRobot.h>
 #include <simox/visualization/draw_list.hpp>
 

@@ -6,7 +6,7 @@
 #include "loaded_model.hpp"
 #include "model_tree.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <simox/plugins/osg/osg_scene_graph.hpp>
 #include <simox/plugins/osg_qt/osg_viewer_widget.hpp>
 #include <simox/visualization/camera.hpp>
@@ -211,7 +211,7 @@ simox::visualization::Image MainWindow::renderImage()
 {
     simox::visualization::Image image = view_->grabFrame();
     if (image.empty())
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "simox-viewer: the 3D view has no OpenGL context (no display, or GL unavailable)");
     return image;
 }

@@ -3,7 +3,7 @@
 #include "loaded_model.hpp"
 #include "main_window.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <simox/plugins/osg_qt/osg_viewer_widget.hpp>
 
 #include <QApplication>
@@ -27,7 +27,7 @@ void runScreenshot(MainWindow& window, const ViewerOptions& options)
         QApplication::processEvents(QEventLoop::AllEvents, 50);
     QApplication::processEvents();
     if (window.view().width() != options.width || window.view().height() != options.height)
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "simox-viewer: the 3D view is " + std::to_string(window.view().width()) + " x " +
             std::to_string(window.view().height()) + ", not the requested " +
             std::to_string(options.width) + " x " + std::to_string(options.height));

@@ -1,13 +1,13 @@
 # The `simox` command line tool: one file per command in commands/, listed in main.cpp's table.
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB SIMOX_TOOL_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(simox main.cpp command_line.cpp option_values.cpp ${SIMOX_TOOL_COMMANDS} ${SIMOX_SANITIZER_DEFAULTS})
+add_executable(simox main.cpp ${SIMOX_TOOL_COMMANDS} ${SIMOX_SANITIZER_DEFAULTS})
 target_include_directories(simox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The demo's data: an installed tool reads PREFIX/share/simox (installed below), found beside its
 # executable; only the build tree's executable (in SIMOX_TOOL_BUILD_BIN_DIR) reads the sources'.
 target_compile_definitions(simox PRIVATE SIMOX_TOOL_PROJECT_DATA_DIR="${SIMOX_PROJECT_DATA_DIR}"
   SIMOX_TOOL_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-target_link_libraries(simox PRIVATE Simox::core nlohmann_json::nlohmann_json)
+target_link_libraries(simox PRIVATE simox-app-common Simox::VirtualRobot nlohmann_json::nlohmann_json)
 # bin/ -> lib/, so an install in any prefix finds its libsimox-core.
 set_target_properties(simox PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 simox_project_target(simox)

@@ -1,7 +1,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -63,7 +63,7 @@ int main(int argc, char** argv)
         {
             std::cerr << "simox: " << e.what() << '\n';
         }
-        catch (const VirtualRobot::VirtualRobotException& e)
+        catch (const simox::Exception& e)
         {
             // what() already starts with FILE:LINE when the error is in a file.
             std::cerr << (e.file().empty() ? "simox: " : "") << e.what() << '\n';

@@ -1,6 +1,6 @@
 # bench_collision: the shared collision problem per backend, plus FCL called directly.
 add_executable(bench_collision bench_collision.cpp)
-target_link_libraries(bench_collision PRIVATE Simox::core)
+target_link_libraries(bench_collision PRIVATE Simox::VirtualRobot)
 target_compile_definitions(bench_collision PRIVATE
   SIMOX_SHARED_DIR="${SIMOX_SHARED_DIR}" SIMOX_BUILD_PLUGIN_DIR="${SIMOX_BUILD_PLUGIN_DIR}")
 simox_project_target(bench_collision)

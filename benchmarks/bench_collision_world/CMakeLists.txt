@@ -1,7 +1,7 @@
 # bench_collision_world: the collision world on ArmarIII and the Panda shelf, 1 and 2 threads,
 # beside FCL's DynamicAABBTreeCollisionManager fed the same meshes and poses.
 add_executable(bench_collision_world bench_collision_world.cpp)
-target_link_libraries(bench_collision_world PRIVATE Simox::core Threads::Threads)
+target_link_libraries(bench_collision_world PRIVATE Simox::VirtualRobot Threads::Threads)
 target_compile_definitions(bench_collision_world PRIVATE SIMOX_SHARED_DIR="${SIMOX_SHARED_DIR}")
 simox_project_target(bench_collision_world)
 find_package(fcl 0.7 CONFIG QUIET)

@@ -70,7 +70,7 @@ simox_add_plugin(NAME coin KIND visualization TARGET simox-visualization-coin
     src/coin_offscreen.cpp
     src/coin_visualization.cpp
     src/visualization_plugin.cpp
-  LIBS simox-coin-runtime Coin::Coin OpenGL::EGL OpenGL::GL)
+  LIBS Simox::VirtualRobot simox-coin-runtime Coin::Coin OpenGL::EGL OpenGL::GL)
 generate_export_header(simox-visualization-coin BASE_NAME SIMOX_COIN_VISUALIZATION
   EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/include/simox/plugins/coin/visualization_export.hpp)
 target_include_directories(simox-visualization-coin PUBLIC ${coin_include_dirs})

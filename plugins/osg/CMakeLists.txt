@@ -28,7 +28,7 @@ endif()
 simox_add_plugin(NAME osg KIND visualization TARGET simox-visualization-osg
   SOURCES src/osg_scene_graph.cpp src/osg_visualization.cpp src/offscreen_context.cpp src/osg_backend.cpp
           src/plugin.cpp
-  LIBS ${OPENSCENEGRAPH_LIBRARIES} ${osg_egl_libs})
+  LIBS Simox::VirtualRobot ${OPENSCENEGRAPH_LIBRARIES} ${osg_egl_libs})
 target_compile_definitions(simox-visualization-osg PRIVATE ${osg_egl_definition})
 include(GenerateExportHeader)
 generate_export_header(simox-visualization-osg BASE_NAME SIMOX_OSG

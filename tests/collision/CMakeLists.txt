@@ -1,6 +1,7 @@
 # Collision: exact primitives, the pqp backend against brute force, all backends against each
 # other and FCL's recorded answers, bad input, threads, the facade and the manual's 3.2.5.
-simox_add_test(test_collision
+# The engine alone (ENGINE_ONLY: the facade's headers are not on the include path).
+simox_add_test(test_collision ENGINE_ONLY
   SOURCES test_triangle_tests.cpp test_rss_distance.cpp test_pqp_backend.cpp test_broadphase.cpp
           test_bad_input.cpp)
 simox_add_test(test_collision_backends

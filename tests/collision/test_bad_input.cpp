@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <limits>
 #include <simox/collision/brute_force.hpp>
 #include <simox/collision/pqp_backend.hpp>
@@ -8,7 +8,7 @@
 
 using namespace simox;
 using namespace simox::collision;
-using VirtualRobot::VirtualRobotException;
+using simox::Exception;
 
 namespace
 {
@@ -59,20 +59,20 @@ TEST(CollisionBadInput, NonFinitePosesAreRefusedWithAMessage)
             backend->collide(*model, Eigen::Isometry3d::Identity(), *model, pose, {});
             FAIL() << "expected an exception";
         }
-        catch (const VirtualRobotException& e)
+        catch (const simox::Exception& e)
         {
             EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
         }
         pose = Eigen::Isometry3d::Identity();
         pose.linear()(1, 1) = bad;
         EXPECT_THROW(backend->distance(*model, pose, *model, Eigen::Isometry3d::Identity(), {}),
-                     VirtualRobotException);
+                     simox::Exception);
     }
     CollisionRequest negative;
     negative.securityMargin = -1.0;
     EXPECT_THROW(backend->collide(*model, Eigen::Isometry3d::Identity(), *model,
                                   Eigen::Isometry3d::Identity(), negative),
-                 VirtualRobotException);
+                 simox::Exception);
 }
 
 TEST(CollisionBadInput, EmptyMeshesNeverCollideAndAreInfinitelyFar)
@@ -95,10 +95,10 @@ TEST(CollisionBadInput, BadMeshesAreRefused)
     const auto backend = std::make_shared<PqpBackend>();
     geometry::TriMesh nan = unitBox();
     nan.vertices[3].y() = std::numeric_limits<float>::quiet_NaN();
-    EXPECT_THROW(backend->createModel(nan), VirtualRobotException);
+    EXPECT_THROW(backend->createModel(nan), simox::Exception);
     geometry::TriMesh outOfRange = unitBox();
     outOfRange.triangles[2][1] = 99;
-    EXPECT_THROW(backend->createModel(outOfRange), VirtualRobotException);
+    EXPECT_THROW(backend->createModel(outOfRange), simox::Exception);
 }
 
 TEST(CollisionBadInput, DegenerateTrianglesGiveTheBruteForceAnswer)
@@ -142,5 +142,5 @@ TEST(CollisionBadInput, ModelsOfAnotherBackendAreRefused)
     const auto own = pqp->createModel(unitBox());
     EXPECT_THROW(pqp->collide(*own, Eigen::Isometry3d::Identity(), *foreign,
                               Eigen::Isometry3d::Identity(), {}),
-                 VirtualRobotException);
+                 simox::Exception);
 }

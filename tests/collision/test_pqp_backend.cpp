@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <random>
 #include <simox/collision/brute_force.hpp>
 #include <simox/collision/pqp_backend.hpp>
@@ -183,7 +183,7 @@ TEST(PqpBackend, NodeDistanceBoundIsExactForParallelTriangles)
     EXPECT_NEAR(check.lowerBound, 3.0, 1e-6);
     EXPECT_THROW(
         pqp::checkNodeDistanceLowerBound(*model, pqp::treeNodeCount(*model), *model, 0, above),
-        VirtualRobot::VirtualRobotException);
+        simox::Exception);
 }
 
 TEST(PqpBackend, RootBoxOfABoxMeshIsTheBoxItself)

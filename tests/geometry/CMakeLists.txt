@@ -1,5 +1,5 @@
 # Geometry: primitives, hulls, boxes, mass properties and the built-in mesh loaders.
-simox_add_test(test_geometry SOURCES
+simox_add_test(test_geometry ENGINE_ONLY SOURCES
   test_builtin_loaders.cpp
   test_convex_hull.cpp
   test_mass_properties.cpp

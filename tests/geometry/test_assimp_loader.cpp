@@ -5,7 +5,7 @@
 #include <simox/plugin/plugin_registry.hpp>
 #include <simox/plugins/assimp/assimp_mesh_loader.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <gtest/gtest.h>
 
@@ -82,7 +82,7 @@ TEST(AssimpMeshLoader, BadFilesThrowNamingTheFile)
             load(name);
             ADD_FAILURE() << name << " loaded";
         }
-        catch (const VirtualRobot::VirtualRobotException& e)
+        catch (const simox::Exception& e)
         {
             EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
         }

@@ -7,7 +7,7 @@
 #include <simox/geometry/obj_loader.hpp>
 #include <simox/geometry/stl_loader.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <gtest/gtest.h>
 
@@ -35,7 +35,7 @@ std::string loadError(const std::filesystem::path& path)
     {
         MeshLoaderSet().load(path);
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         return e.what();
     }
@@ -175,5 +175,5 @@ TEST(LoadGeometry, PrimitivesAreKeptExactAndTessellated)
     expectBox(computeAABB(g.mesh), {-10, -10, -10}, {10, 10, 50});
 
     source.files.push_back({mesh("box_10x20x30_ascii.stl"), false});
-    EXPECT_THROW(loadGeometry(source, MeshLoaderSet()), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(loadGeometry(source, MeshLoaderSet()), simox::Exception);
 }

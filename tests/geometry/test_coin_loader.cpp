@@ -5,7 +5,7 @@
 #include <simox/plugin/plugin_registry.hpp>
 #include <simox/plugins/coin/coin_mesh_loader.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <gtest/gtest.h>
 
@@ -38,7 +38,7 @@ std::string loadError(const std::string& name)
     {
         load(name);
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         return e.what();
     }

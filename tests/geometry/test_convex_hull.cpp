@@ -3,7 +3,7 @@
 #include <simox/geometry/mesh_operations.hpp>
 #include <simox/geometry/primitives.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <gtest/gtest.h>
 
@@ -91,13 +91,13 @@ TEST(ConvexHull, TessellatedSphereKeepsEveryVertex)
 TEST(ConvexHull, DegenerateInputThrows)
 {
     EXPECT_THROW(computeConvexHull(std::vector<Eigen::Vector3f>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}),
-                 VirtualRobot::VirtualRobotException);
+                 simox::Exception);
     std::vector<Eigen::Vector3f> flat;
     for (int i = 0; i < 10; ++i)
         flat.emplace_back(float(i), float(i * i % 7), 0.f);
-    EXPECT_THROW(computeConvexHull(flat), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(computeConvexHull(flat), simox::Exception);
     flat.emplace_back(std::nanf(""), 0.f, 1.f);
-    EXPECT_THROW(computeConvexHull(flat), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(computeConvexHull(flat), simox::Exception);
 }
 
 TEST(BoundingBox, OrientedBoxOfRotatedBoxIsTight)

@@ -4,7 +4,7 @@
 #include <simox/geometry/mesh_operations.hpp>
 #include <simox/geometry/primitives.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <gtest/gtest.h>
 
@@ -74,18 +74,18 @@ TEST(MeshOperations, ValidateNamesTheProblem)
         validate(mesh, "part.stl");
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_NE(std::string(e.what()).find("part.stl"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("index 3"), std::string::npos) << e.what();
     }
     mesh.triangles = {{0, 1, 2}};
     mesh.vertices[1].x() = std::numeric_limits<float>::infinity();
-    EXPECT_THROW(validate(mesh, "part.stl"), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(validate(mesh, "part.stl"), simox::Exception);
     mesh.vertices[1].x() = 1;
     mesh.normals.resize(2);
-    EXPECT_THROW(validate(mesh, "part.stl"), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(validate(mesh, "part.stl"), simox::Exception);
     mesh.normals.clear();
     mesh.triangleMaterial = {1};
-    EXPECT_THROW(validate(mesh, "part.stl"), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(validate(mesh, "part.stl"), simox::Exception);
 }

@@ -2,7 +2,7 @@
 #include <simox/geometry/mesh_operations.hpp>
 #include <simox/geometry/primitives.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <gtest/gtest.h>
 
@@ -102,13 +102,13 @@ TEST(Primitives, MergedPrimitivesKeepAllTriangles)
 
 TEST(Primitives, BadDimensionsAndResolutionThrow)
 {
-    EXPECT_THROW(tessellate(Box{1, 0, 1}), VirtualRobot::VirtualRobotException);
-    EXPECT_THROW(tessellate(Sphere{-1}), VirtualRobot::VirtualRobotException);
-    EXPECT_THROW(tessellate(Cylinder{1, std::nanf("")}), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(tessellate(Box{1, 0, 1}), simox::Exception);
+    EXPECT_THROW(tessellate(Sphere{-1}), simox::Exception);
+    EXPECT_THROW(tessellate(Cylinder{1, std::nanf("")}), simox::Exception);
     TessellationOptions coarse;
     coarse.slices = 2;
-    EXPECT_THROW(tessellate(Sphere{1}, coarse), VirtualRobot::VirtualRobotException);
-    EXPECT_THROW(placePrimitives({Sphere{1}}, {}), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(tessellate(Sphere{1}, coarse), simox::Exception);
+    EXPECT_THROW(placePrimitives({Sphere{1}}, {}), simox::Exception);
 }
 
 TEST(Primitives, Volumes)

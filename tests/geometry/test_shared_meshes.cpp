@@ -9,7 +9,7 @@
 #include <simox/plugins/assimp/assimp_mesh_loader.hpp>
 #include <simox/plugins/coin/coin_mesh_loader.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInput.h>
@@ -142,7 +142,7 @@ void checkCounts(const std::map<std::string, std::vector<Reference>>& byDescript
                     ++loaderUse[r.loader];
                     EXPECT_FALSE(computeAABB(r.mesh).empty()) << ref.file;
                 }
-                catch (const VirtualRobot::VirtualRobotException& e)
+                catch (const simox::Exception& e)
                 {
                     ADD_FAILURE() << description << ": " << e.what();
                 }

@@ -6,6 +6,7 @@
 
 #include <shared_data.hpp>
 
+#include <VirtualRobot/VirtualRobotException.h>
 #include <VirtualRobot/CollisionDetection/CollisionModel.h>
 #include <VirtualRobot/EndEffector/EndEffector.h>
 #include <VirtualRobot/Grasping/Grasp.h>

@@ -6,7 +6,7 @@
 #include <simox/model/kinematics.hpp>
 #include <simox/model/robot_data.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <gtest/gtest.h>
 

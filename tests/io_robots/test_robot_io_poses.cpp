@@ -4,6 +4,7 @@
 #include "robot_test_support.hpp"
 #include "shared_data.hpp"
 
+#include <simox/core/exception.hpp>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -222,11 +223,11 @@ TEST(RobotIoPoses, NaNJointValuesAreRefusedAndLeaveTheDataUnchanged)
     simox::model::RobotData data(*model);
     const simox::model::RobotData before = data;
     const simox::model::NodeIndex joint2 = model->findNode("Joint2");
-    EXPECT_THROW(simox::model::setJointValue(*model, data, joint2, std::nan("")), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(simox::model::setJointValue(*model, data, joint2, std::nan("")), simox::Exception);
     const simox::model::NodeSetSpec* arm = model->findNodeSet("Arm");
     Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(arm->nodes.size()));
     values[0] = std::nan("");
-    EXPECT_THROW(simox::model::setJointValues(*model, data, arm->nodes, values), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(simox::model::setJointValues(*model, data, arm->nodes, values), simox::Exception);
     EXPECT_TRUE(data.q.isApprox(before.q));
     for (std::size_t n = 0; n < model->numberOfNodes(); ++n)
     {

@@ -27,7 +27,7 @@ file(MAKE_DIRECTORY ${SIMOX_TEST_PLUGIN_DIR})
 file(WRITE ${SIMOX_TEST_PLUGIN_DIR}/not_a_library.so "This is a text file, not a shared library.\n")
 add_custom_target(simox-test-plugin-fixtures DEPENDS ${fixture_targets})
 
-simox_add_test(test_plugin_registry SOURCES test_plugin_registry.cpp test_plugin_interfaces.cpp)
+simox_add_test(test_plugin_registry ENGINE_ONLY SOURCES test_plugin_registry.cpp test_plugin_interfaces.cpp)
 simox_add_test(test_plugin_config SOURCES test_plugin_config.cpp)
 # Declared parameters and [KIND.NAME] tables reaching the plugins (the real ones when built).
 simox_add_test(test_plugin_options SOURCES test_plugin_options.cpp)

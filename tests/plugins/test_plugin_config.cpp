@@ -1,4 +1,4 @@
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -48,7 +48,7 @@ class ConfigFiles : public ::testing::Test
             Config config;
             config.mergeFile(file);
         }
-        catch (const VirtualRobot::VirtualRobotException& e)
+        catch (const simox::Exception& e)
         {
             return e.what();
         }
@@ -130,7 +130,7 @@ TEST_F(ConfigFiles, EachLevelOverridesTheOnesBelowAndRecordsWhereTheValueCameFro
 TEST_F(ConfigFiles, ExplicitFilesMustExist)
 {
     search.environmentFile = root / "missing.toml";
-    EXPECT_THROW(loadConfig(search), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(loadConfig(search), simox::Exception);
     search.environmentFile.clear();
     search.commandLineFile = root / "missing.toml";
     try
@@ -138,7 +138,7 @@ TEST_F(ConfigFiles, ExplicitFilesMustExist)
         loadConfig(search);
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_EQ(std::string(e.what()), "--config names " + (root / "missing.toml").string() +
                                              ", which is not a readable file");
@@ -203,7 +203,7 @@ TEST_F(ConfigFiles, AFileWithAnErrorChangesNothing)
     Config config;
     EXPECT_THROW(
         config.mergeText("[collision]\nbackend = \"fcl\"\n[planner]\nbackend = 1\n", "x.toml"),
-        VirtualRobot::VirtualRobotException);
+        simox::Exception);
     EXPECT_EQ(config.backend("collision"), "pqp");
     EXPECT_TRUE(config.files().empty());
 }
@@ -220,7 +220,7 @@ TEST_F(ConfigFiles, AnUnknownBackendListsTheBackendsFoundForItsKind)
         config.validate(registry);
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_STREQ(e.what(),
                      "site.toml:3: unknown test-greeter backend \"salut\"; backends found for "
@@ -249,7 +249,7 @@ TEST_F(ConfigFiles, SelectingARefusedPluginNamesTheRefusedFileAndItsReason)
         config.validate(registry);
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         const std::string message = e.what();
         EXPECT_EQ(message.rfind("site.toml:2: unknown test-greeter backend \"wrong_abi\"; "
@@ -264,7 +264,7 @@ TEST_F(ConfigFiles, SelectingARefusedPluginNamesTheRefusedFileAndItsReason)
         registry.createInstance("test-greeter", "wrong_abi");
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_NE(std::string(e.what()).find(refusal), std::string::npos) << e.what();
     }
@@ -280,7 +280,7 @@ TEST_F(ConfigFiles, AnUnknownKindIsReportedAtItsSection)
         config.validate(registry);
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_STREQ(e.what(),
                      "typo.toml:1: unknown plugin kind [colision]; known kinds: collision, "

@@ -1,6 +1,6 @@
 // The behaviour the interface headers add around plugin code: exception conversion, lifetime of
 // objects a backend hands out, planner parameters and statuses.
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <gtest/gtest.h>
 #include <simox/collision/collision_backend.hpp>
 #include <simox/planning/planner.hpp>
@@ -127,7 +127,7 @@ TEST(CollisionBackendInterface, ConvertsABackendsStdExceptionNamingTheBackend)
                          Eigen::Isometry3d::Identity(), {});
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_STREQ(e.what(), "collision plugin 'counting': witness index 7");
     }
@@ -158,7 +158,7 @@ TEST(PlannerInterface, RejectsAWrongTypeAndAnUnknownParameterWithClearMessages)
         planner.setParam("max_iterations", 0.5);
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_STREQ(
             e.what(),
@@ -169,7 +169,7 @@ TEST(PlannerInterface, RejectsAWrongTypeAndAnUnknownParameterWithClearMessages)
         planner.setParam("sampling_size", 0.5);
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_STREQ(e.what(), "planner 'straight' has no parameter 'sampling_size'; it has: "
                                "label, max_iterations, shortcut, step");
@@ -204,5 +204,5 @@ TEST(StateSpace, MeasuresWeightedDistanceAndInterpolates)
                     .isApprox(Eigen::Vector2d(1, 2)));
     EXPECT_FALSE(space.satisfiesBounds(Eigen::Vector2d(11, 0)));
     EXPECT_THROW(simox::planning::StateSpace(Eigen::Vector2d(0, 0), Eigen::Vector3d(1, 1, 1)),
-                 VirtualRobot::VirtualRobotException);
+                 simox::Exception);
 }

@@ -1,6 +1,6 @@
 #include "greeter.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <algorithm>
 #include <dlfcn.h>
 #include <sys/wait.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <simox/plugin/config.hpp>
-#include <simox/plugin/guarded_call.hpp>
+#include <simox/core/guarded_call.hpp>
 #include <simox/plugin/library_pinning.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_registry.hpp>
@@ -144,7 +144,7 @@ TEST_F(PluginRegistryWithFixtures, ConvertsAThrowingFactoryIntoARefusalNamingFil
         registry.create<Greeter>("unlicensed");
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         const std::string message = e.what();
         EXPECT_NE(message.find(fixture("throwing_factory.so")), std::string::npos) << message;
@@ -160,7 +160,7 @@ TEST_F(PluginRegistryWithFixtures, ConvertsAThrowingFactoryIntoARefusalNamingFil
 
 TEST_F(PluginRegistryWithFixtures, ConvertsANonStandardExceptionFromAFactory)
 {
-    EXPECT_THROW(registry.create<Greeter>("odd"), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(registry.create<Greeter>("odd"), simox::Exception);
     const PluginInfo info = recordFor(registry.plugins(), fixture("throwing_non_std.so"));
     EXPECT_EQ(info.reason, "factory failed: unknown exception (not derived from std::exception)");
 }
@@ -172,7 +172,7 @@ TEST_F(PluginRegistryWithFixtures, NamesTheAvailablePluginsWhenAskedForAnUnknown
         registry.create<Greeter>("salut");
         FAIL() << "expected an exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_STREQ(e.what(),
                      "no test-greeter plugin named 'salut'; available: hello, unlicensed, odd");
@@ -228,7 +228,7 @@ TEST(PluginLifetime, AnExceptionFromAPluginOutlivesTheLibrary)
     {
         std::rethrow_exception(caught);
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_STREQ(e.what(), "fixture.cpp:7: nobody to greet");
         EXPECT_EQ(e.file(), "fixture.cpp");
@@ -297,7 +297,7 @@ TEST(PluginRegistryBuiltins, RejectsAnIncompleteBuiltinDescriptor)
     PluginRegistry registry;
     simox::plugin::PluginDescriptor broken = kBuiltinGreeter;
     broken.create = nullptr;
-    EXPECT_THROW(registry.addBuiltin(broken), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(registry.addBuiltin(broken), simox::Exception);
     EXPECT_TRUE(registry.plugins().empty());
 }
 

@@ -2,7 +2,7 @@
 // demo robot and ArmarIII, refusals, and renders from several threads.
 
 #include <VirtualRobot/Nodes/RobotNode.h>
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <simox/geometry/primitives.hpp>
 #include <simox/visualization/draw_list.hpp>
 #include <VirtualRobot/Visualization/SceneDrawing.h>
@@ -250,7 +250,7 @@ TEST_F(CoinRender, ImpossibleSizesAreRefusedWithTheReason)
         backend->render(list, lookAt({100, 0, 0}, {0, 0, 0}), options);
         FAIL() << "a 0-pixel-wide image was rendered";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         const std::string message = e.what();
         EXPECT_NE(message.find("coin"), std::string::npos) << message;

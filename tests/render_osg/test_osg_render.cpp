@@ -2,7 +2,7 @@
 // convention (pose camera->world, +z forward, +y down), the image orientation and the colours.
 #include "osg_test_support.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <simox/visualization/draw_list.hpp>
 
 #include <gtest/gtest.h>
@@ -213,7 +213,7 @@ TEST(OsgRender, RefusesImpossibleSizes)
 {
     RenderOptions options = smallPicture();
     options.width = 0;
-    EXPECT_THROW(backend().render(DrawList{}, Camera{}, options), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(backend().render(DrawList{}, Camera{}, options), simox::Exception);
 }
 
 TEST(OsgRender, ABackendStillRendersAfterAnotherOneIsDestroyed)

@@ -2,7 +2,7 @@
 // Helpers shared by the robot, object and scene I/O tests: counts taken from a file's own text (so the
 // expected numbers are never typed in by hand) and the line a piece of text is on.
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <gtest/gtest.h>
 
@@ -82,7 +82,7 @@ inline void expectLoadError(const std::function<void()>& load, const std::filesy
         load();
         ADD_FAILURE() << "no exception for " << file;
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_EQ(std::filesystem::path(e.file()).filename(), file.filename()) << e.what();
         EXPECT_EQ(e.line(), line) << e.what();

@@ -3,7 +3,7 @@
 
 #include "shared_data.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <algorithm>
 #include <chrono>
 #include <fstream>
@@ -33,7 +33,7 @@ void expectError(const std::string& text, const std::string& reason, int line)
         Document::parse(text, "test.xml");
         ADD_FAILURE() << "no error for: " << text;
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_EQ(e.message(), kPrefix + reason) << "input: " << text;
         EXPECT_EQ(e.line(), line) << "input: " << text;
@@ -53,7 +53,7 @@ bool parsesOrThrows(const std::string& text)
         EXPECT_FALSE(doc.documentNode().children().empty());
         return true;
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_EQ(e.message().rfind(kPrefix, 0), 0u) << e.what();
         return false;
@@ -562,7 +562,7 @@ TEST(XmlDocumentErrors, LongNamesAreShortenedInMessages)
         parse("<" + name + " x='1'");
         FAIL() << "no error";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_LT(e.message().size(), 200u);
         EXPECT_NE(e.message().find("nnn...>"), std::string::npos) << e.message();
@@ -576,7 +576,7 @@ TEST(XmlDocumentErrors, EmptyFileNameGivesPlainMessage)
         Document::parse("<a>", "");
         FAIL() << "no error";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_EQ(std::string(e.what()), kPrefix + "element <a> opened on line 1 is never closed");
         EXPECT_EQ(e.line(), 1);
@@ -617,8 +617,8 @@ TEST(XmlDocumentRobustness, DeepNestingDoesNotRecurse)
     std::string open;
     for (int i = 0; i < depth; ++i)
         open += "<a>";
-    EXPECT_THROW(parse(open), VirtualRobot::VirtualRobotException);
-    EXPECT_THROW(parse(open + "<b"), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(parse(open), simox::Exception);
+    EXPECT_THROW(parse(open + "<b"), simox::Exception);
 }
 
 TEST(XmlDocumentRobustness, ManySiblingsAndAttributes)
@@ -724,7 +724,7 @@ TEST(XmlDocumentFile, MissingFileNamesThePath)
         Document::parseFile(path);
         FAIL() << "no error";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_EQ(e.message(), "cannot open file '" + path + "'");
         EXPECT_EQ(e.line(), 0);
@@ -739,7 +739,7 @@ TEST(XmlDocumentFile, DirectoryCannotBeParsed)
         Document::parseFile(dir);
         FAIL() << "no error";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_EQ(e.message(), "cannot open file '" + dir + "'");
     }
@@ -768,7 +768,7 @@ TEST(XmlDocumentFile, ReadsBinaryWithBomAndReportsFileInErrors)
         Document::parseFile(bad);
         ADD_FAILURE() << "no error";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_EQ(e.file(), bad);
         EXPECT_EQ(e.line(), 4);

@@ -11,7 +11,7 @@
 #include <VirtualRobot/Nodes/RobotNode.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotConfig.h>
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <simox/plugins/osg/osg_scene_graph.hpp>
 #include <simox/plugins/osg_qt/osg_viewer_widget.hpp>
 #include <simox/visualization/headless_display.hpp>
@@ -224,7 +224,7 @@ TEST_F(ViewerWindowTest, BadFileKeepsThePreviousModel)
 {
     MainWindow window;
     window.openFile(demoArm());
-    EXPECT_THROW(window.openFile("no_such_file.xml"), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(window.openFile("no_such_file.xml"), simox::Exception);
     ASSERT_NE(window.model(), nullptr);
     EXPECT_EQ(window.model()->robots().at(0)->getType(), "DemoArm");
 }

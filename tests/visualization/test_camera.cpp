@@ -1,4 +1,4 @@
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <simox/visualization/camera.hpp>
 
 #include <gtest/gtest.h>
@@ -39,8 +39,8 @@ TEST(Camera, LookAtAlongUpStillGivesAnOrthonormalFrame)
 
 TEST(Camera, LookAtRefusesCoincidentOrNonFinitePoints)
 {
-    EXPECT_THROW(lookAt({1, 2, 3}, {1, 2, 3}), VirtualRobot::VirtualRobotException);
-    EXPECT_THROW(lookAt({NAN, 0, 0}, {0, 0, 0}), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(lookAt({1, 2, 3}, {1, 2, 3}), simox::Exception);
+    EXPECT_THROW(lookAt({NAN, 0, 0}, {0, 0, 0}), simox::Exception);
 }
 
 TEST(Camera, FrameBoxSeesEveryCornerInsideTheImage)

@@ -1,4 +1,4 @@
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <simox/visualization/image.hpp>
 
 #include "temp_dir.hpp"
@@ -45,14 +45,14 @@ TEST(Png, WriteIsAtomicAndLeavesNoTemporaryFiles)
     simox::test::TempDir dir;
     const std::string path = (dir.path / "picture.png").string();
     writePng(path, gradient(8, 8));
-    EXPECT_THROW(writePng(path, Image()), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(writePng(path, Image()), simox::Exception);
     EXPECT_EQ(readPng(path).width, 8) << "a failed write leaves the earlier file";
     int files = 0;
     for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path))
         ++files;
     EXPECT_EQ(files, 1);
     EXPECT_THROW(writePng((dir.path / "no/such/folder/x.png").string(), gradient(2, 2)),
-                 VirtualRobot::VirtualRobotException);
+                 simox::Exception);
 }
 
 TEST(Png, ReadErrorsNameTheFileAndTheProblem)
@@ -64,12 +64,12 @@ TEST(Png, ReadErrorsNameTheFileAndTheProblem)
         readPng(text);
         FAIL() << "no exception";
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         EXPECT_NE(std::string(e.what()).find("not.png"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("signature"), std::string::npos) << e.what();
     }
-    EXPECT_THROW(readPng((dir.path / "missing.png").string()), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(readPng((dir.path / "missing.png").string()), simox::Exception);
 
     // A valid file cut in half.
     const std::string whole = (dir.path / "whole.png").string();
@@ -77,7 +77,7 @@ TEST(Png, ReadErrorsNameTheFileAndTheProblem)
     std::ifstream in(whole, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const std::string cut = dir.write("cut.png", bytes.substr(0, bytes.size() / 2));
-    EXPECT_THROW(readPng(cut), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(readPng(cut), simox::Exception);
 }
 
 TEST(Png, FlipReversesRows)
@@ -110,5 +110,5 @@ TEST(ImageMetrics, SilhouetteCoverageAndIoU)
     EXPECT_DOUBLE_EQ(silhouetteIoU(a, b, white), 0.25);
     b.pixel(9, 9)[2] = 250; // within tolerance of white
     EXPECT_DOUBLE_EQ(silhouetteIoU(a, b, white), 0.25);
-    EXPECT_THROW(silhouetteIoU(a, Image(3, 3), white), VirtualRobot::VirtualRobotException);
+    EXPECT_THROW(silhouetteIoU(a, Image(3, 3), white), simox::Exception);
 }

@@ -15,7 +15,7 @@
 #include <VirtualRobot/RuntimeEnvironment.h>
 #include <VirtualRobot/Scene.h>
 #include <VirtualRobot/Trajectory.h>
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <VirtualRobot/XML/SceneIO.h>
 
 #include <simox/math/pose.hpp>
@@ -57,7 +57,7 @@ std::filesystem::path projectDataDir()
         return std::filesystem::weakly_canonical(installed, error);
     if (!binDir.empty() && std::filesystem::equivalent(binDir, SIMOX_TOOL_BUILD_BIN_DIR, error))
         return SIMOX_TOOL_PROJECT_DATA_DIR;
-    throw VirtualRobot::VirtualRobotException(
+    throw simox::Exception(
         "demo: expected the project's data in " + installed.lexically_normal().string() +
         " (installed with simox), got no such folder; pass --scene FILE");
 }

@@ -3,7 +3,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <algorithm>
 #include <iomanip>
 #include <iostream>

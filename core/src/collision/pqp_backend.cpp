@@ -1,7 +1,7 @@
 #include "obb_tree.hpp"
 #include <simox/collision/rss_distance.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -32,7 +32,7 @@ const ObbTree& asTree(const CollisionModel& model)
 {
     const auto* tree = dynamic_cast<const ObbTree*>(&model);
     if (tree == nullptr)
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "pqp: the collision model was made by another backend");
     return *tree;
 }
@@ -572,7 +572,7 @@ NodeBoundCheck checkNodeDistanceLowerBound(const CollisionModel& a, std::size_t 
     const ObbTree& ta = asTree(a);
     const ObbTree& tb = asTree(b);
     if (nodeA >= ta.nodes.size() || nodeB >= tb.nodes.size())
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "pqp::checkNodeDistanceLowerBound: node index out of range (trees of " +
             std::to_string(ta.nodes.size()) + " and " + std::to_string(tb.nodes.size()) +
             " nodes)");

@@ -1,6 +1,6 @@
 #include <simox/core/atomic_file.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <cerrno>
 #include <cstdio>
@@ -21,18 +21,18 @@ void writeFileAtomically(const std::string& path, const std::string& content)
     const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(folder, ec))
-        throw VirtualRobot::VirtualRobotException("cannot write '" + path + "': folder '" + folder.string() +
+        throw simox::Exception("cannot write '" + path + "': folder '" + folder.string() +
                                                   "' does not exist");
     std::random_device rd;
     const fs::path temp = folder / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0)
-        throw VirtualRobot::VirtualRobotException("cannot write '" + path + "': " + std::strerror(errno));
+        throw simox::Exception("cannot write '" + path + "': " + std::strerror(errno));
     auto failWith = [&](const std::string& what) {
         const std::string reason = std::strerror(errno);
         ::close(fd);
         ::unlink(temp.c_str());
-        throw VirtualRobot::VirtualRobotException("cannot write '" + path + "': " + what + ": " + reason);
+        throw simox::Exception("cannot write '" + path + "': " + what + ": " + reason);
     };
     const char* data = content.data();
     std::size_t left = content.size();
@@ -53,13 +53,13 @@ void writeFileAtomically(const std::string& path, const std::string& content)
     if (::close(fd) != 0)
     {
         ::unlink(temp.c_str());
-        throw VirtualRobot::VirtualRobotException("cannot write '" + path + "': close failed");
+        throw simox::Exception("cannot write '" + path + "': close failed");
     }
     if (::rename(temp.c_str(), target.c_str()) != 0)
     {
         const std::string reason = std::strerror(errno);
         ::unlink(temp.c_str());
-        throw VirtualRobot::VirtualRobotException("cannot write '" + path + "': rename failed: " + reason);
+        throw simox::Exception("cannot write '" + path + "': rename failed: " + reason);
     }
 }
 

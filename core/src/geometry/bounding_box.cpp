@@ -1,7 +1,7 @@
 #include <simox/geometry/bounding_box.hpp>
 #include <simox/geometry/convex_hull.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <Eigen/Eigenvalues>
 
@@ -141,7 +141,7 @@ OrientedBox computeOBB(const std::vector<Eigen::Vector3f>& points)
         // The hull's vertices weight the shape by its outline, not by how densely it is meshed.
         support = computeConvexHull(points).mesh.vertices;
     }
-    catch (const VirtualRobot::VirtualRobotException&)
+    catch (const simox::Exception&)
     {
         // Flat or tiny point sets: principal axes of the points themselves.
     }

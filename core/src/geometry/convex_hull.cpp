@@ -1,7 +1,7 @@
 #include <simox/geometry/convex_hull.hpp>
 #include <simox/geometry/mesh_operations.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <Eigen/Geometry>
 
@@ -40,7 +40,7 @@ public:
         for (std::size_t i = 0; i < input.size(); ++i)
         {
             if (!input[i].allFinite())
-                throw VirtualRobot::VirtualRobotException(
+                throw simox::Exception(
                     "convex hull: point " + std::to_string(i) + " is not finite");
             points_[i] = input[i].cast<double>();
         }
@@ -49,7 +49,7 @@ public:
     ConvexHull run()
     {
         if (points_.size() < 4)
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 "convex hull: expected at least 4 points, got " + std::to_string(points_.size()));
         double scale = 0.0;
         for (const Vec& p : points_)
@@ -114,7 +114,7 @@ private:
             }
         }
         if (best <= epsilon_ * epsilon_)
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 "convex hull: the points span no volume (all coincide)");
         const Vec lineDir = (points_[i1] - points_[i0]).normalized();
         std::size_t i2 = 0;
@@ -129,7 +129,7 @@ private:
             }
         }
         if (best <= epsilon_ * epsilon_)
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 "convex hull: the points span no volume (all on one line)");
         const Vec planeNormal =
             (points_[i1] - points_[i0]).cross(points_[i2] - points_[i0]).normalized();
@@ -145,7 +145,7 @@ private:
             }
         }
         if (best <= epsilon_)
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 "convex hull: the points span no volume (all on one plane)");
 
         auto a = static_cast<std::uint32_t>(i0), b = static_cast<std::uint32_t>(i1),

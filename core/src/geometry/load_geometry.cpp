@@ -2,7 +2,7 @@
 #include <simox/geometry/load_geometry.hpp>
 #include <simox/geometry/mesh_operations.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <cmath>
 
@@ -27,10 +27,10 @@ Geometry loadGeometry(const GeometrySource& source, const MeshLoaderSet& loaders
                       const WarningSink& warnings)
 {
     if (!source.files.empty() && !source.primitives.empty())
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "Multiple visualization sources defined (files and primitives)");
     if (!std::isfinite(source.scaling) || source.scaling <= 0.0f)
-        throw VirtualRobot::VirtualRobotException("geometry scaling must be finite and positive, got " +
+        throw simox::Exception("geometry scaling must be finite and positive, got " +
                                                   std::to_string(source.scaling));
     Geometry geometry;
     for (const GeometryFile& file : source.files)

@@ -1,6 +1,6 @@
 #include <simox/geometry/mesh_loader.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -16,18 +16,18 @@ MeshFileHeader MeshFileHeader::read(const std::filesystem::path& path)
     std::error_code error;
     const auto status = std::filesystem::status(path, error);
     if (!std::filesystem::exists(status))
-        throw VirtualRobot::VirtualRobotException(path.string() + ": mesh file does not exist");
+        throw simox::Exception(path.string() + ": mesh file does not exist");
     if (!std::filesystem::is_regular_file(status))
-        throw VirtualRobot::VirtualRobotException(path.string() + ": not a regular file");
+        throw simox::Exception(path.string() + ": not a regular file");
     MeshFileHeader header;
     header.path = path;
     header.fileSize = std::filesystem::file_size(path, error);
     if (error)
-        throw VirtualRobot::VirtualRobotException(path.string() + ": cannot read the file size (" +
+        throw simox::Exception(path.string() + ": cannot read the file size (" +
                                                   error.message() + ")");
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        throw VirtualRobot::VirtualRobotException(path.string() + ": cannot open the file");
+        throw simox::Exception(path.string() + ": cannot open the file");
     header.head.resize(static_cast<std::size_t>(
         std::min<std::uintmax_t>(kHeadSize, header.fileSize)));
     in.read(header.head.data(), static_cast<std::streamsize>(header.head.size()));

@@ -5,7 +5,7 @@
 #include <simox/plugin/plugin_options.hpp>
 #include <simox/plugin/plugin_registry.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <cctype>
 
@@ -62,7 +62,7 @@ MeshLoaderSet MeshLoaderSet::withPlugins(plugin::PluginRegistry& registry,
         {
             loader = registry.create<MeshLoader>(name);
         }
-        catch (const VirtualRobot::VirtualRobotException&)
+        catch (const simox::Exception&)
         {
             // Recorded as refused by the registry; the other loaders still work.
             continue;
@@ -106,14 +106,14 @@ MeshLoadResult MeshLoaderSet::load(const std::filesystem::path& path,
 {
     const MeshFileHeader header = MeshFileHeader::read(path);
     if (header.fileSize == 0)
-        throw VirtualRobot::VirtualRobotException(path.string() + ": mesh file is empty");
+        throw simox::Exception(path.string() + ": mesh file is empty");
     const MeshLoader* loader = loaderFor(header);
     if (loader == nullptr)
     {
         std::string names;
         for (const auto& l : loaders_)
             names += (names.empty() ? "" : ", ") + l->name();
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             path.string() + ": unknown mesh format (file begins with \"" +
             describeHead(header.head) + "\"); loaders tried: " + (names.empty() ? "none" : names));
     }

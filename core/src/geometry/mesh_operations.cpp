@@ -1,6 +1,6 @@
 #include <simox/geometry/mesh_operations.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -277,28 +277,28 @@ void validate(const TriMesh& mesh, const std::string& source)
     const std::string prefix = source.empty() ? std::string("mesh: ") : source + ": ";
     for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
         if (!mesh.vertices[i].allFinite())
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 prefix + "vertex " + std::to_string(i) + " is not finite");
     const std::size_t n = mesh.vertices.size();
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
         for (std::uint32_t index : mesh.triangles[i])
             if (index >= n)
-                throw VirtualRobot::VirtualRobotException(
+                throw simox::Exception(
                     prefix + "triangle " + std::to_string(i) + " uses vertex index " +
                     std::to_string(index) + ", expected less than " + std::to_string(n));
     if (!mesh.normals.empty() && mesh.normals.size() != mesh.triangles.size())
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             prefix + "expected 0 or " + std::to_string(mesh.triangles.size()) + " normals, got " +
             std::to_string(mesh.normals.size()));
     if (!mesh.triangleMaterial.empty())
     {
         if (mesh.triangleMaterial.size() != mesh.triangles.size())
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 prefix + "expected 0 or " + std::to_string(mesh.triangles.size()) +
                 " triangle materials, got " + std::to_string(mesh.triangleMaterial.size()));
         for (std::size_t i = 0; i < mesh.triangleMaterial.size(); ++i)
             if (mesh.triangleMaterial[i] >= mesh.materials.size())
-                throw VirtualRobot::VirtualRobotException(
+                throw simox::Exception(
                     prefix + "triangle " + std::to_string(i) + " uses material " +
                     std::to_string(mesh.triangleMaterial[i]) + ", expected less than " +
                     std::to_string(mesh.materials.size()));

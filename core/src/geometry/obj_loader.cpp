@@ -4,7 +4,7 @@
 #include <simox/geometry/mesh_post_processing.hpp>
 #include <simox/geometry/obj_loader.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <map>
 
@@ -25,7 +25,7 @@ bool isObjKeyword(std::string_view token)
 
 [[noreturn]] void fail(const std::filesystem::path& path, int line, const std::string& message)
 {
-    throw VirtualRobot::VirtualRobotException(path.string(), line, "OBJ: " + message);
+    throw simox::Exception(path.string(), line, "OBJ: " + message);
 }
 
 Color readColor(detail::TextScanner& scanner, float alpha)
@@ -112,7 +112,7 @@ MeshLoadResult ObjLoader::load(const std::filesystem::path& path, const MeshLoad
 {
     const std::string data = detail::readWholeFile(path);
     if (data.empty())
-        throw VirtualRobot::VirtualRobotException(path.string() + ": OBJ file is empty");
+        throw simox::Exception(path.string() + ": OBJ file is empty");
     MeshLoadResult result;
     result.loader = name();
     result.format = "obj";
@@ -177,7 +177,7 @@ MeshLoadResult ObjLoader::load(const std::filesystem::path& path, const MeshLoad
             {
                 library.merge(readMaterialLibrary(libraryPath));
             }
-            catch (const VirtualRobot::VirtualRobotException& e)
+            catch (const simox::Exception& e)
             {
                 result.warnings.push_back(
                     {path.string(), scanner.lineNumber(),
@@ -205,7 +205,7 @@ MeshLoadResult ObjLoader::load(const std::filesystem::path& path, const MeshLoad
     if (!usesMaterials)
         mesh.triangleMaterial.clear();
     if (mesh.triangles.empty())
-        throw VirtualRobot::VirtualRobotException(path.string() + ": OBJ file has no faces");
+        throw simox::Exception(path.string() + ": OBJ file has no faces");
     finishLoadedMesh(mesh, kUnitScale, options, path.string());
     return result;
 }

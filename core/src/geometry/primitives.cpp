@@ -1,7 +1,7 @@
 #include <simox/geometry/mesh_operations.hpp>
 #include <simox/geometry/primitives.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <cmath>
 
@@ -21,7 +21,7 @@ Overloaded(Ts...) -> Overloaded<Ts...>;
 void requirePositive(float value, const char* shape, const char* dimension)
 {
     if (!std::isfinite(value) || value <= 0.0f)
-        throw VirtualRobot::VirtualRobotException(std::string("primitive ") + shape + ": " +
+        throw simox::Exception(std::string("primitive ") + shape + ": " +
                                                   dimension + " must be finite and positive, got " +
                                                   std::to_string(value));
 }
@@ -29,7 +29,7 @@ void requirePositive(float value, const char* shape, const char* dimension)
 void checkResolution(const TessellationOptions& options)
 {
     if (options.slices < 3 || options.stacks < 2)
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "tessellation: expected slices >= 3 and stacks >= 2, got slices " +
             std::to_string(options.slices) + ", stacks " + std::to_string(options.stacks));
 }
@@ -134,7 +134,7 @@ std::vector<PlacedPrimitive> placePrimitives(const std::vector<PrimitiveShape>& 
                                              const std::vector<Eigen::Isometry3d>& localTransforms)
 {
     if (shapes.size() != localTransforms.size())
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "placePrimitives: expected one transform per shape (" + std::to_string(shapes.size()) +
             "), got " + std::to_string(localTransforms.size()));
     std::vector<PlacedPrimitive> out;

@@ -1,7 +1,7 @@
 #pragma once
 // Whole-file reading for the built-in loaders. Internal.
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -15,11 +15,11 @@ inline std::string readWholeFile(const std::filesystem::path& path)
 {
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        throw VirtualRobot::VirtualRobotException(path.string() + ": cannot open the file");
+        throw simox::Exception(path.string() + ": cannot open the file");
     std::ostringstream buffer;
     buffer << in.rdbuf();
     if (in.bad())
-        throw VirtualRobot::VirtualRobotException(path.string() + ": read error");
+        throw simox::Exception(path.string() + ": read error");
     return buffer.str();
 }
 

@@ -4,7 +4,7 @@
 #include <simox/geometry/mesh_post_processing.hpp>
 #include <simox/geometry/stl_loader.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -52,8 +52,8 @@ bool looksLikeAsciiStl(const MeshFileHeader& header)
 [[noreturn]] void fail(const std::filesystem::path& path, int line, const std::string& message)
 {
     if (line > 0)
-        throw VirtualRobot::VirtualRobotException(path.string(), line, message);
-    throw VirtualRobot::VirtualRobotException(path.string() + ": " + message);
+        throw simox::Exception(path.string(), line, message);
+    throw simox::Exception(path.string() + ": " + message);
 }
 
 void readBinary(const std::filesystem::path& path, const std::string& data, TriMesh& mesh)

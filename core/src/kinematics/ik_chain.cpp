@@ -1,6 +1,6 @@
 #include <simox/ik/ik_chain.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -12,16 +12,16 @@ namespace simox::ik
 IkChain::IkChain(const IkProblem& problem) : problem_(problem)
 {
     const auto n = static_cast<Eigen::Index>(problem.dof);
-    THROW_VR_EXCEPTION_IF(problem.lowerLimits.size() != n || problem.upperLimits.size() != n,
+    SIMOX_THROW_IF(problem.lowerLimits.size() != n || problem.upperLimits.size() != n,
                           "IK problem: expected " + std::to_string(n) + " limits, got " +
                               std::to_string(problem.lowerLimits.size()) + " / " +
                               std::to_string(problem.upperLimits.size()));
-    THROW_VR_EXCEPTION_IF(problem.seed.size() != 0 && problem.seed.size() != n,
+    SIMOX_THROW_IF(problem.seed.size() != 0 && problem.seed.size() != n,
                           "IK problem: expected a seed of " + std::to_string(n) + " values, got " +
                               std::to_string(problem.seed.size()));
     if (problem.model)
     {
-        THROW_VR_EXCEPTION_IF(!problem.data || problem.tcp == model::kNoIndex ||
+        SIMOX_THROW_IF(!problem.data || problem.tcp == model::kNoIndex ||
                                   static_cast<Eigen::Index>(problem.jointNodes.size()) != n,
                               "IK problem: the engine view needs data, a tcp and " + std::to_string(n) +
                                   " joint nodes");
@@ -32,7 +32,7 @@ IkChain::IkChain(const IkProblem& problem) : problem_(problem)
     }
     else
     {
-        THROW_VR_EXCEPTION_IF(!problem.forwardKinematics, "IK problem: no forwardKinematics and no model");
+        SIMOX_THROW_IF(!problem.forwardKinematics, "IK problem: no forwardKinematics and no model");
         wraps_.assign(problem.dof, false);
     }
 }

@@ -4,7 +4,7 @@
 #include <simox/kinematics/jacobian.hpp>
 #include <simox/model/kinematics.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -141,7 +141,7 @@ JointGroup::JointGroup(const model::RobotModel& model, std::vector<NodeIndex> gr
     std::vector<NodeIndex> movable;
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
-        THROW_VR_EXCEPTION_IF(nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= model.numberOfNodes(),
+        SIMOX_THROW_IF(nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= model.numberOfNodes(),
                               "JointGroup: node index " + std::to_string(nodes[i]) + " out of range");
         const model::Node& node = model.node(nodes[i]);
         qIndex[i] = node.jointIndex;

@@ -3,7 +3,7 @@
 
 #include <simox/model/kinematics.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -88,7 +88,7 @@ void updateRange(const RobotModel& model, RobotData& data, NodeIndex first, Node
 inline double checkedValue(const RobotModel& model, NodeIndex node, double value)
 {
     if (std::isnan(value))
-        throw VirtualRobot::VirtualRobotException("joint value of node <" + model.node(node).name + "> is NaN");
+        throw simox::Exception("joint value of node <" + model.node(node).name + "> is NaN");
     return value;
 }
 
@@ -148,7 +148,7 @@ void forwardKinematics(const RobotModel& model, RobotData& data)
 
 void updateSubtree(const RobotModel& model, RobotData& data, NodeIndex node)
 {
-    THROW_VR_EXCEPTION_IF(node < 0 || static_cast<std::size_t>(node) >= model.numberOfNodes(),
+    SIMOX_THROW_IF(node < 0 || static_cast<std::size_t>(node) >= model.numberOfNodes(),
                           "updateSubtree: node index " + std::to_string(node) + " out of range");
     checkData("updateSubtree", model, data);
     updateRange(model, data, node, model.node(node).subtreeEnd);
@@ -156,7 +156,7 @@ void updateSubtree(const RobotModel& model, RobotData& data, NodeIndex node)
 
 void setJointValue(const RobotModel& model, RobotData& data, NodeIndex node, double value)
 {
-    THROW_VR_EXCEPTION_IF(node < 0 || static_cast<std::size_t>(node) >= model.numberOfNodes(),
+    SIMOX_THROW_IF(node < 0 || static_cast<std::size_t>(node) >= model.numberOfNodes(),
                           "setJointValue: node index " + std::to_string(node) + " out of range");
     checkData("setJointValue", model, data);
     const Node& n = model.node(node);
@@ -177,14 +177,14 @@ void setJointValue(const RobotModel& model, RobotData& data, NodeIndex node, dou
 void setJointValues(const RobotModel& model, RobotData& data, const std::vector<NodeIndex>& nodes,
                     const Eigen::VectorXd& values)
 {
-    THROW_VR_EXCEPTION_IF(static_cast<Eigen::Index>(nodes.size()) != values.size(),
+    SIMOX_THROW_IF(static_cast<Eigen::Index>(nodes.size()) != values.size(),
                           "setJointValues: expected " + std::to_string(nodes.size()) +
                               " values, got " + std::to_string(values.size()));
     checkData("setJointValues", model, data);
     // Everything is checked before anything is written, so a refused call changes nothing.
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
-        THROW_VR_EXCEPTION_IF(nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= model.numberOfNodes(),
+        SIMOX_THROW_IF(nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= model.numberOfNodes(),
                               "setJointValues: node index " + std::to_string(nodes[i]) + " out of range");
         checkedValue(model, nodes[i], values[static_cast<Eigen::Index>(i)]);
     }

@@ -1,6 +1,6 @@
 #include <simox/model/robot_model.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <algorithm>
 #include <unordered_set>
@@ -43,11 +43,11 @@ void RobotModelBuilder::setSource(std::string file, int line)
 
 namespace
 {
-using VirtualRobot::VirtualRobotException;
+using simox::Exception;
 
 [[noreturn]] void fail(const std::string& file, int line, const std::string& message)
 {
-    throw VirtualRobotException(file, line, message);
+    throw simox::Exception(file, line, message);
 }
 } // namespace
 
@@ -265,9 +265,9 @@ std::shared_ptr<const RobotModel> RobotModelBuilder::build(
 
 std::shared_ptr<const RobotModel> withNodeSet(const RobotModel& model, NodeSetSpec set)
 {
-    THROW_VR_EXCEPTION_IF(model.findNodeSet(set.name), "RobotNodeSet <" + set.name + "> is defined twice");
+    SIMOX_THROW_IF(model.findNodeSet(set.name), "RobotNodeSet <" + set.name + "> is defined twice");
     for (NodeIndex n : set.nodes)
-        THROW_VR_EXCEPTION_IF(n < 0 || static_cast<std::size_t>(n) >= model.numberOfNodes(),
+        SIMOX_THROW_IF(n < 0 || static_cast<std::size_t>(n) >= model.numberOfNodes(),
                               "RobotNodeSet <" + set.name + ">: node index out of range");
     auto copy = std::make_shared<RobotModel>(model);
     copy->nodeSets_.push_back(std::move(set));

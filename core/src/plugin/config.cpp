@@ -1,4 +1,4 @@
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -47,7 +47,7 @@ ConfigOrigin originOf(const toml::node& node, const std::string& sourceName)
 
 [[noreturn]] void fail(const ConfigOrigin& origin, const std::string& message)
 {
-    throw VirtualRobot::VirtualRobotException(origin.file, origin.line, message);
+    throw simox::Exception(origin.file, origin.line, message);
 }
 
 std::string joined(const std::vector<std::string>& names)
@@ -98,7 +98,7 @@ void Config::mergeFile(const std::filesystem::path& file)
 {
     std::ifstream in(file);
     if (!in)
-        throw VirtualRobot::VirtualRobotException("cannot read config file " + file.string());
+        throw simox::Exception("cannot read config file " + file.string());
     std::stringstream text;
     text << in.rdbuf();
     mergeText(text.str(), file.string());
@@ -286,7 +286,7 @@ Config loadConfig(const ConfigSearch& search)
         if (!std::filesystem::is_regular_file(file, error))
         {
             if (required)
-                throw VirtualRobot::VirtualRobotException(what + " names " + file.string() +
+                throw simox::Exception(what + " names " + file.string() +
                                                           ", which is not a readable file");
             return;
         }

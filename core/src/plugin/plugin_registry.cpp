@@ -1,4 +1,4 @@
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <algorithm>
 #include <array>
 #include <boost/dll/shared_library.hpp>
@@ -118,7 +118,7 @@ void PluginRegistry::addBuiltin(const PluginDescriptor& descriptor)
 {
     if (descriptor.abiVersion != kPluginAbiVersion || descriptor.kind == nullptr ||
         descriptor.name == nullptr || descriptor.create == nullptr || descriptor.destroy == nullptr)
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "PluginRegistry::addBuiltin: expected a complete descriptor of ABI version " +
             std::to_string(kPluginAbiVersion) + ", got ABI version " +
             std::to_string(descriptor.abiVersion));
@@ -258,7 +258,7 @@ PluginRegistry::Instance PluginRegistry::createInstance(const std::string& kind,
             if (entry.info.loaded() && entry.info.kind == kind)
                 available += (available.empty() ? "" : ", ") + entry.info.name;
         message += "; available: " + (available.empty() ? std::string("(none)") : available);
-        throw VirtualRobot::VirtualRobotException(message);
+        throw simox::Exception(message);
     }
     const PluginDescriptor* descriptor = found->descriptor;
     std::shared_ptr<boost::dll::shared_library> library = found->library;
@@ -279,7 +279,7 @@ PluginRegistry::Instance PluginRegistry::createInstance(const std::string& kind,
                 entry.info.status = PluginStatus::Refused;
                 entry.info.reason = reason;
             }
-        throw VirtualRobot::VirtualRobotException(where + ": " + kind + " plugin '" + name +
+        throw simox::Exception(where + ": " + kind + " plugin '" + name +
                                                   "' refused: " + reason);
     }
     PluginDestroy destroy = descriptor->destroy;

@@ -1,6 +1,6 @@
 #include <simox/visualization/camera.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@ Camera lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& center, const E
 {
     const Eigen::Vector3d forward = center - eye;
     if (!eye.allFinite() || !center.allFinite() || forward.norm() < 1e-9)
-        throw VirtualRobot::VirtualRobotException("camera: eye and center must be finite and distinct");
+        throw simox::Exception("camera: eye and center must be finite and distinct");
     const Eigen::Vector3d z = forward.normalized();
     Eigen::Vector3d upDir = up;
     // Looking straight along `up`: any perpendicular up will do; prefer +y, then +x.

@@ -1,6 +1,6 @@
 #include <simox/visualization/headless_display.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -56,7 +56,7 @@ std::string findOnPath(const std::string& program)
 
 [[noreturn]] void fail(const std::string& why)
 {
-    throw VirtualRobot::VirtualRobotException("no X display for rendering: " + why);
+    throw simox::Exception("no X display for rendering: " + why);
 }
 
 } // namespace

@@ -1,6 +1,6 @@
 #include <simox/visualization/image.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -51,7 +51,7 @@ double coverage(const Image& image, const geometry::Color& background, int toler
 double silhouetteIoU(const Image& a, const Image& b, const geometry::Color& background, int tolerance)
 {
     if (a.width != b.width || a.height != b.height)
-        throw VirtualRobot::VirtualRobotException("silhouetteIoU: images differ in size (" + std::to_string(a.width) +
+        throw simox::Exception("silhouetteIoU: images differ in size (" + std::to_string(a.width) +
                                                   "x" + std::to_string(a.height) + " vs " + std::to_string(b.width) +
                                                   "x" + std::to_string(b.height) + ")");
     const std::vector<std::uint8_t> ma = silhouette(a, background, tolerance);

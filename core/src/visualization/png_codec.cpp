@@ -3,7 +3,7 @@
 #include <simox/core/atomic_file.hpp>
 #include <simox/visualization/image.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <zlib.h>
 
@@ -46,7 +46,7 @@ void putChunk(std::string& out, const char type[4], const std::string& data)
 
 [[noreturn]] void fail(const std::string& path, const std::string& what)
 {
-    throw VirtualRobot::VirtualRobotException(path + ": " + what);
+    throw simox::Exception(path + ": " + what);
 }
 
 int paeth(int a, int b, int c)

@@ -1,7 +1,7 @@
 // A single-pass, non-recursive XML reader that accepts what rapidxml (flags 0) accepts, which is
 // what Simox's data files were written against. See docs: shared spec simox-xml-format.md §1.1.
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -276,7 +276,7 @@ void Parser::fail(const char* pos, const std::string& reason)
 
 void Parser::failAtLine(int line, const std::string& reason)
 {
-    throw VirtualRobot::VirtualRobotException(*file_, line, kParsePrefix + reason);
+    throw simox::Exception(*file_, line, kParsePrefix + reason);
 }
 
 std::unique_ptr<Element> Parser::run()
@@ -623,7 +623,7 @@ Document Document::parseFile(const std::string& path)
 {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f)
-        throw VirtualRobot::VirtualRobotException("cannot open file '" + path + "'");
+        throw simox::Exception("cannot open file '" + path + "'");
     std::string data;
     char buffer[1 << 16];
     std::size_t n = 0;
@@ -633,7 +633,7 @@ Document Document::parseFile(const std::string& path)
     std::fclose(f);
     // A directory opens fine on Linux and fails on the first read.
     if (failed)
-        throw VirtualRobot::VirtualRobotException("cannot open file '" + path + "'");
+        throw simox::Exception("cannot open file '" + path + "'");
     return parse(data, path);
 }
 

@@ -3,7 +3,7 @@
 #include <simox/geometry/stl_loader.hpp>
 #include <simox/plugins/assimp/assimp_mesh_loader.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -82,7 +82,7 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
             for (unsigned k = 0; k < 3; ++k)
             {
                 if (face.mIndices[k] >= mesh->mNumVertices)
-                    throw VirtualRobot::VirtualRobotException(
+                    throw simox::Exception(
                         path.string() + ": mesh \"" + mesh->mName.C_Str() + "\" face " +
                         std::to_string(f) + " uses vertex " + std::to_string(face.mIndices[k]) +
                         ", expected less than " + std::to_string(mesh->mNumVertices));
@@ -149,14 +149,14 @@ geometry::MeshLoadResult AssimpMeshLoader::load(const std::filesystem::path& pat
 {
     const geometry::MeshFileHeader header = geometry::MeshFileHeader::read(path);
     if (header.fileSize == 0)
-        throw VirtualRobot::VirtualRobotException(path.string() + ": mesh file is empty");
+        throw simox::Exception(path.string() + ": mesh file is empty");
     const std::string format = detectFormat(header);
     if (format.empty())
-        throw VirtualRobot::VirtualRobotException(path.string() +
+        throw simox::Exception(path.string() +
                                                   ": not a format the assimp loader recognises");
     if (format == "stl" && !geometry::StlLoader::isBinaryStl(header) &&
         !header.startsWith("solid"))
-        throw VirtualRobot::VirtualRobotException(path.string() + ": binary STL size mismatch");
+        throw simox::Exception(path.string() + ": binary STL size mismatch");
 
     Assimp::Importer importer; // one per call: importers are not thread-safe, calls are
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
@@ -174,7 +174,7 @@ geometry::MeshLoadResult AssimpMeshLoader::load(const std::filesystem::path& pat
         scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, format.c_str());
     }
     if (scene == nullptr || scene->mRootNode == nullptr)
-        throw VirtualRobot::VirtualRobotException(path.string() + ": assimp could not read the " +
+        throw simox::Exception(path.string() + ": assimp could not read the " +
                                                   format + " file: " + importer.GetErrorString());
 
     geometry::MeshLoadResult result;

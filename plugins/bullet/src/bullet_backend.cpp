@@ -11,7 +11,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <array>
 #include <simox/collision/collision_backend.hpp>
 #include <simox/plugin/plugin_descriptor.hpp>
@@ -40,7 +40,7 @@ const BulletModel& asBullet(const CollisionModel& model)
 {
     const auto* bulletModel = dynamic_cast<const BulletModel*>(&model);
     if (bulletModel == nullptr)
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "bullet: the collision model was made by another backend");
     return *bulletModel;
 }

@@ -2,7 +2,7 @@
 #include <simox/plugins/coin/coin_mesh_loader.hpp>
 #include <simox/plugins/coin/coin_runtime.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <Inventor/SbLinear.h>
 #include <Inventor/SoDB.h>
@@ -149,7 +149,7 @@ void checkIncludes(SoNode* root, const std::filesystem::path& path,
             continue;
         const std::filesystem::path resolved = path.parent_path() / name;
         if (name.empty() || !std::filesystem::exists(resolved))
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 path.string() + ": included file \"" + name + "\" not found (looked for " +
                 resolved.string() + ")" +
                 (readErrors.empty() ? std::string() : "; Coin: " + joined(readErrors)));
@@ -179,9 +179,9 @@ geometry::MeshLoadResult CoinMeshLoader::load(const std::filesystem::path& path,
 {
     const geometry::MeshFileHeader header = geometry::MeshFileHeader::read(path);
     if (header.fileSize == 0)
-        throw VirtualRobot::VirtualRobotException(path.string() + ": Inventor/VRML file is empty");
+        throw simox::Exception(path.string() + ": Inventor/VRML file is empty");
     if (!canRead(header))
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             path.string() + ": not an Open Inventor or VRML file (no #Inventor or #VRML header)");
 
     geometry::MeshLoadResult result;
@@ -200,7 +200,7 @@ geometry::MeshLoadResult CoinMeshLoader::load(const std::filesystem::path& path,
         if (!input.openFile(path.string().c_str(), TRUE))
         {
             SoInput::removeDirectory(directory.empty() ? "." : directory.c_str());
-            throw VirtualRobot::VirtualRobotException(path.string() + ": Coin cannot open the file" +
+            throw simox::Exception(path.string() + ": Coin cannot open the file" +
                                                       (errors.readErrors.empty()
                                                            ? std::string()
                                                            : ": " + joined(errors.readErrors)));
@@ -209,7 +209,7 @@ geometry::MeshLoadResult CoinMeshLoader::load(const std::filesystem::path& path,
         input.closeFile();
         SoInput::removeDirectory(directory.empty() ? "." : directory.c_str());
         if (root == nullptr)
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 path.string() + ": Coin could not parse the file" +
                 (errors.readErrors.empty() ? std::string() : ": " + joined(errors.readErrors)));
         root->ref();

@@ -2,7 +2,7 @@
 #include <simox/plugins/coin/coin_runtime.hpp>
 #include <simox/plugins/coin/coin_scene_graph.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <Inventor/C/errors/debugerror.h>
 #include <Inventor/SbViewportRegion.h>
@@ -46,7 +46,7 @@ std::string sizeText(const viz::RenderOptions& options)
 
 [[noreturn]] void noContext(const std::string& why)
 {
-    throw VirtualRobot::VirtualRobotException(
+    throw simox::Exception(
         "coin renderer: no OpenGL context: " + why +
         " (the renderer uses EGL on Mesa's surfaceless platform; install libegl-mesa0 and "
         "libgl1-mesa-dri)");
@@ -180,7 +180,7 @@ viz::Image renderLocked(SoNode& content, const viz::Camera& camera,
 {
     if (options.width <= 0 || options.height <= 0 || options.width > 16384 ||
         options.height > 16384)
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "coin renderer: expected an image size from 1x1 to 16384x16384, got " +
             sizeText(options));
     initializeCoin();
@@ -213,7 +213,7 @@ viz::Image renderLocked(SoNode& content, const viz::Camera& camera,
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, options.width, options.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)
-        throw VirtualRobot::VirtualRobotException("coin renderer: OpenGL error " +
+        throw simox::Exception("coin renderer: OpenGL error " +
                                                   std::to_string(error) + " while drawing a " +
                                                   sizeText(options) + " image");
     for (std::size_t i = 3; i < image.rgba.size(); i += 4)

@@ -1,7 +1,7 @@
 // The `fcl` collision backend: each model is one or more FCL geometries (an OBBRSS tree for a
 // mesh, native boxes, spheres and cylinders for primitives) placed in the model's frame.
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -34,7 +34,7 @@ const FclModel& asFcl(const CollisionModel& model)
 {
     const auto* fclModel = dynamic_cast<const FclModel*>(&model);
     if (fclModel == nullptr)
-        throw VirtualRobot::VirtualRobotException(
+        throw simox::Exception(
             "fcl: the collision model was made by another backend");
     return *fclModel;
 }

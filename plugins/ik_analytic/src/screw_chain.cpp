@@ -2,7 +2,7 @@
 
 #include <simox/model/kinematics.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 
 #include <Eigen/Geometry>
 
@@ -48,11 +48,11 @@ bool ScrewChain::fitIntoLimits(Eigen::VectorXd& q, const Eigen::VectorXd& near, 
 
 ScrewChain extractScrewChain(const IkProblem& problem)
 {
-    THROW_VR_EXCEPTION_IF(!problem.model || !problem.data || problem.tcp == model::kNoIndex,
+    SIMOX_THROW_IF(!problem.model || !problem.data || problem.tcp == model::kNoIndex,
                           "analytic IK: the problem needs the engine view of its chain (model, data, tcp)");
     const model::RobotModel& robot = *problem.model;
     const auto n = static_cast<Eigen::Index>(problem.jointNodes.size());
-    THROW_VR_EXCEPTION_IF(n != static_cast<Eigen::Index>(problem.dof) || problem.lowerLimits.size() != n ||
+    SIMOX_THROW_IF(n != static_cast<Eigen::Index>(problem.dof) || problem.lowerLimits.size() != n ||
                               problem.upperLimits.size() != n,
                           "analytic IK: expected " + std::to_string(problem.dof) + " joint nodes and limits, got " +
                               std::to_string(n) + " nodes");
@@ -61,9 +61,9 @@ ScrewChain extractScrewChain(const IkProblem& problem)
     for (const model::NodeIndex node : problem.jointNodes)
     {
         const model::Node& spec = robot.node(node);
-        THROW_VR_EXCEPTION_IF(spec.joint.type != model::JointType::Revolute,
+        SIMOX_THROW_IF(spec.joint.type != model::JointType::Revolute,
                               "analytic IK: joint '" + spec.name + "' is not revolute");
-        THROW_VR_EXCEPTION_IF(!spec.joint.propagations.empty(),
+        SIMOX_THROW_IF(!spec.joint.propagations.empty(),
                               "analytic IK: joint '" + spec.name + "' propagates its value to other joints");
         data.q[spec.jointIndex] = 0.0;
     }
@@ -72,7 +72,7 @@ ScrewChain extractScrewChain(const IkProblem& problem)
     {
         const model::NodeIndex node = problem.jointNodes[static_cast<std::size_t>(i)];
         const model::NodeIndex next = i + 1 < n ? problem.jointNodes[static_cast<std::size_t>(i + 1)] : problem.tcp;
-        THROW_VR_EXCEPTION_IF(node == next || !robot.isAncestorOrSelf(node, next),
+        SIMOX_THROW_IF(node == next || !robot.isAncestorOrSelf(node, next),
                               "analytic IK: '" + robot.node(node).name + "' is not an ancestor of '" +
                                   robot.node(next).name + "': the joints must form one chain, root to tip, above the tcp");
     }

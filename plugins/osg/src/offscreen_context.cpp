@@ -1,6 +1,6 @@
 #include "offscreen_context.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <simox/visualization/headless_display.hpp>
 
 #include <osg/GL>
@@ -107,7 +107,7 @@ class EglContext final : public OffscreenContext
             {
                 result->makeCurrent();
             }
-            catch (const VirtualRobot::VirtualRobotException& e)
+            catch (const simox::Exception& e)
             {
                 why = label + ": " + e.what();
                 return nullptr;
@@ -148,7 +148,7 @@ class EglContext final : public OffscreenContext
     void makeCurrent() override
     {
         if (!eglMakeCurrent(display_, surface_, surface_, context_))
-            throw VirtualRobot::VirtualRobotException("osg: eglMakeCurrent failed (" + eglErrorName(eglGetError()) +
+            throw simox::Exception("osg: eglMakeCurrent failed (" + eglErrorName(eglGetError()) +
                                                       ")");
     }
 
@@ -219,7 +219,7 @@ class GlxPbufferContext final : public OffscreenContext
         {
             result->display_ = visualization::HeadlessDisplay::acquire();
         }
-        catch (const VirtualRobot::VirtualRobotException& e)
+        catch (const simox::Exception& e)
         {
             why = std::string("GLX pbuffer: no X display: ") + e.what();
             return nullptr;
@@ -241,7 +241,7 @@ class GlxPbufferContext final : public OffscreenContext
     {
         osg::ref_ptr<osg::GraphicsContext> context = makePbuffer(width, height);
         if (!context)
-            throw VirtualRobot::VirtualRobotException("osg: cannot create a GLX pbuffer on " + display_->name());
+            throw simox::Exception("osg: cannot create a GLX pbuffer on " + display_->name());
         return context;
     }
     void makeCurrent() override {} // the viewer makes its pbuffer current
@@ -303,7 +303,7 @@ std::unique_ptr<OffscreenContext> OffscreenContext::create()
     for (const std::string& attempt : attempts)
         message << "\n  - " << attempt;
     message << "\n(install libegl1 and libegl-mesa0 for EGL, or xvfb for the GLX fallback)";
-    throw VirtualRobot::VirtualRobotException(message.str());
+    throw simox::Exception(message.str());
 }
 
 } // namespace simox::osgviz

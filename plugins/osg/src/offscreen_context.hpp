@@ -21,7 +21,7 @@ namespace simox::osgviz
 ///     context current).
 ///  2. A GLX pbuffer made by OSG on an X display from HeadlessDisplay::acquire() ($DISPLAY when
 ///     it answers, else a private Xvfb), for machines whose EGL cannot give a desktop GL context.
-/// It throws VirtualRobotException listing every attempt and why it failed.
+/// It throws simox::Exception listing every attempt and why it failed.
 class OffscreenContext
 {
   public:

@@ -1,6 +1,6 @@
 #include "offscreen_context.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <simox/plugins/osg/osg_backend.hpp>
 #include <simox/plugins/osg/osg_scene_graph.hpp>
 #include <simox/plugin/library_pinning.hpp>
@@ -78,12 +78,12 @@ OffscreenContext& OsgBackend::context()
     if (!context_)
     {
         if (!contextError_.empty())
-            throw VirtualRobot::VirtualRobotException(contextError_);
+            throw simox::Exception(contextError_);
         try
         {
             context_ = OffscreenContext::create();
         }
-        catch (const VirtualRobot::VirtualRobotException& e)
+        catch (const simox::Exception& e)
         {
             contextError_ = e.what();
             throw;
@@ -103,7 +103,7 @@ visualization::Image OsgBackend::doRender(const visualization::DrawList& content
 {
     constexpr int kMaximumSize = 16384;
     if (options.width <= 0 || options.height <= 0 || options.width > kMaximumSize || options.height > kMaximumSize)
-        throw VirtualRobot::VirtualRobotException("osg: image size " + std::to_string(options.width) + "x" +
+        throw simox::Exception("osg: image size " + std::to_string(options.width) + "x" +
                                                   std::to_string(options.height) + " is not in 1.." +
                                                   std::to_string(kMaximumSize));
     // Antialiasing by supersampling: render `factor` times larger and average factor x factor
@@ -142,7 +142,7 @@ visualization::Image OsgBackend::doRender(const visualization::DrawList& content
         viewer->setSceneData(scene.get());
         viewer->realize();
         if (!viewer->isRealized())
-            throw VirtualRobot::VirtualRobotException("osg: the viewer could not be realized on " +
+            throw simox::Exception("osg: the viewer could not be realized on " +
                                                       offscreen.description());
         viewer->frame();
         // Free this render's GL objects while the context is still current.

@@ -1,6 +1,6 @@
 // Runs a collision and a planning query through the backends the configuration selects and
 // checks the answers. Exit status 0 when every check holds, 1 otherwise (each failure printed).
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <cmath>
 #include <iostream>
 #include <simox/collision/collision_backend.hpp>
@@ -125,7 +125,7 @@ int main()
         collisionQueries(registry, config);
         planningQuery(registry, config);
     }
-    catch (const VirtualRobot::VirtualRobotException& e)
+    catch (const simox::Exception& e)
     {
         std::cout << "FAIL  " << e.what() << '\n';
         return 1;

@@ -8,7 +8,7 @@
 #include <memory>
 #include <simox/geometry/primitives.hpp>
 #include <simox/geometry/tri_mesh.hpp>
-#include <simox/plugin/guarded_call.hpp>
+#include <simox/core/guarded_call.hpp>
 #include <simox/plugin/parameters.hpp>
 #include <string>
 #include <utility>
@@ -71,7 +71,7 @@ struct DistanceResult
 /// Plugin kind "collision": builds collision models from meshes and answers pairwise queries.
 ///
 /// Non-virtual public calls wrap the virtual do* hooks so that an exception from a backend
-/// reaches the caller as a VirtualRobotException naming the backend. Queries are const and
+/// reaches the caller as a simox::Exception naming the backend. Queries are const and
 /// must be safe to call from several threads at once. Backends declare their settings with
 /// declareParam (plugin::Parameterized); a config's [collision.NAME] table sets them before the
 /// first model is made.
@@ -111,7 +111,7 @@ class CollisionBackend : public std::enable_shared_from_this<CollisionBackend>,
         checkPose(poseA, "A");
         checkPose(poseB, "B");
         if (!(request.securityMargin >= 0.0) || !std::isfinite(request.securityMargin))
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 "collision request: expected a finite security margin >= 0, got " +
                 std::to_string(request.securityMargin));
         return guarded([&] { return doCollide(a, poseA, b, poseB, request); });
@@ -151,7 +151,7 @@ class CollisionBackend : public std::enable_shared_from_this<CollisionBackend>,
     static void checkPose(const Eigen::Isometry3d& pose, const char* which)
     {
         if (!pose.matrix().allFinite())
-            throw VirtualRobot::VirtualRobotException("collision query: the pose of object " +
+            throw simox::Exception("collision query: the pose of object " +
                                                       std::string(which) +
                                                       " is not finite (NaN or infinity)");
     }
@@ -160,12 +160,12 @@ class CollisionBackend : public std::enable_shared_from_this<CollisionBackend>,
     {
         for (const Eigen::Vector3f& vertex : mesh.vertices)
             if (!vertex.allFinite())
-                throw VirtualRobot::VirtualRobotException(
+                throw simox::Exception(
                     "collision model: the mesh has a vertex that is not finite (NaN or infinity)");
         for (const geometry::TriMesh::Triangle& triangle : mesh.triangles)
             for (std::uint32_t index : triangle)
                 if (index >= mesh.vertices.size())
-                    throw VirtualRobot::VirtualRobotException(
+                    throw simox::Exception(
                         "collision model: expected vertex indices below " +
                         std::to_string(mesh.vertices.size()) + ", got " + std::to_string(index));
     }

@@ -44,7 +44,7 @@ struct NodeBoundCheck
 SIMOX_CORE_EXPORT std::size_t treeNodeCount(const CollisionModel& model);
 
 /// The lower bound and the exact distance for node `nodeA` of `a` and node `nodeB` of `b`,
-/// with `b`'s frame at `bInA` in `a`'s. Throws VirtualRobot::VirtualRobotException on a node
+/// with `b`'s frame at `bInA` in `a`'s. Throws simox::Exception on a node
 /// index out of range or a model of another backend.
 SIMOX_CORE_EXPORT NodeBoundCheck checkNodeDistanceLowerBound(const CollisionModel& a,
                                                              std::size_t nodeA,

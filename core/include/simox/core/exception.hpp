@@ -9,7 +9,7 @@ namespace simox
 {
 
 /// The one exception type the library throws for bad input and misuse (the facade calls it
-/// VirtualRobot::VirtualRobotException, the manual's name).
+/// simox::Exception, the manual's name).
 ///
 /// When the error comes from a file, what() reads `FILE:LINE: message` and file()/line()
 /// return the location on their own, so tools can point at it.
@@ -33,3 +33,11 @@ class SIMOX_CORE_EXPORT Exception : public std::runtime_error
 };
 
 } // namespace simox
+
+/// Throws a simox::Exception with `message` when `condition` holds.
+#define SIMOX_THROW_IF(condition, message)                                                         \
+    do                                                                                             \
+    {                                                                                              \
+        if (condition)                                                                             \
+            throw ::simox::Exception(message);                                                     \
+    } while (false)

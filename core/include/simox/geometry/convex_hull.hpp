@@ -20,7 +20,7 @@ struct SIMOX_CORE_EXPORT ConvexHull
 };
 
 /// The 3D convex hull (quickhull). Points closer to a face than a tolerance relative to the
-/// input's size count as inside. Throws VirtualRobotException when the points span no volume
+/// input's size count as inside. Throws simox::Exception when the points span no volume
 /// (fewer than four, or all on one plane) or are not finite.
 SIMOX_CORE_EXPORT ConvexHull computeConvexHull(const std::vector<Eigen::Vector3f>& points);
 SIMOX_CORE_EXPORT ConvexHull computeConvexHull(const TriMesh& mesh);

@@ -40,7 +40,7 @@ struct Geometry
     std::vector<std::string> loaders;
 };
 
-/// Loads and merges the source. Throws VirtualRobotException (naming the file) when a file is
+/// Loads and merges the source. Throws simox::Exception (naming the file) when a file is
 /// missing or bad, or when both files and primitives are given; warnings of the loaders go to
 /// `warnings` (nothing is reported when it is empty).
 SIMOX_CORE_EXPORT Geometry loadGeometry(const GeometrySource& source, const MeshLoaderSet& loaders,

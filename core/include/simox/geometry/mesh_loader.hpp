@@ -25,7 +25,7 @@ struct SIMOX_CORE_EXPORT MeshFileHeader
     /// The first min(kHeadSize, fileSize) bytes.
     std::string head;
 
-    /// Reads the header; throws VirtualRobotException naming the file when it does not exist,
+    /// Reads the header; throws simox::Exception naming the file when it does not exist,
     /// is not a regular file or cannot be opened.
     static MeshFileHeader read(const std::filesystem::path& path);
 
@@ -74,7 +74,7 @@ public:
     virtual std::vector<std::string> formats() const = 0;
     /// Whether the file's content looks like a format this loader reads.
     virtual bool canRead(const MeshFileHeader& header) const = 0;
-    /// Reads the file. Throws VirtualRobotException naming the file for every kind of bad input
+    /// Reads the file. Throws simox::Exception naming the file for every kind of bad input
     /// (truncated, inconsistent counts, non-finite coordinates, indices out of range, missing
     /// includes). The returned mesh passes validate().
     virtual MeshLoadResult load(const std::filesystem::path& path,

@@ -35,7 +35,7 @@ public:
     static MeshLoaderSet withPlugins(plugin::PluginRegistry& registry);
 
     /// withPlugins(registry) with each loader's [mesh-loader.NAME] options from `config` applied
-    /// (built-ins included). An unknown or wrongly typed option throws VirtualRobotException
+    /// (built-ins included). An unknown or wrongly typed option throws simox::Exception
     /// `FILE:LINE: mesh-loader 'NAME' ...`; a plugin whose factory fails is still left out.
     static MeshLoaderSet withPlugins(plugin::PluginRegistry& registry, const plugin::Config& config);
 
@@ -48,7 +48,7 @@ public:
     /// The first loader that accepts the file, or nullptr.
     const MeshLoader* loaderFor(const MeshFileHeader& header) const;
 
-    /// Reads the file with the first loader that accepts it. Throws VirtualRobotException naming
+    /// Reads the file with the first loader that accepts it. Throws simox::Exception naming
     /// the file when it is missing, empty or of a format no loader reads (listing the loaders).
     MeshLoadResult load(const std::filesystem::path& path, const MeshLoadOptions& options = {}) const;
 

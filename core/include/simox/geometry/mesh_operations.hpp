@@ -36,7 +36,7 @@ SIMOX_CORE_EXPORT std::size_t weldVertices(TriMesh& mesh, float tolerance = 0.0f
 /// Degenerate triangles (zero area) get the zero vector, so callers can tell them apart.
 SIMOX_CORE_EXPORT void computeFaceNormals(TriMesh& mesh);
 
-/// Checks what every consumer relies on and throws VirtualRobotException naming `source`
+/// Checks what every consumer relies on and throws simox::Exception naming `source`
 /// (usually the file) and the first offending element: finite vertices, indices in range,
 /// normals and triangleMaterial empty or one per triangle, material indices in range.
 SIMOX_CORE_EXPORT void validate(const TriMesh& mesh, const std::string& source);

@@ -60,7 +60,7 @@ SIMOX_CORE_EXPORT std::vector<PlacedPrimitive>
 placePrimitives(const std::vector<PrimitiveShape>& shapes,
                 const std::vector<Eigen::Isometry3d>& localTransforms);
 
-/// Throws VirtualRobotException unless every dimension is finite and positive.
+/// Throws simox::Exception unless every dimension is finite and positive.
 SIMOX_CORE_EXPORT void validate(const PrimitiveShape& shape);
 
 /// Triangles of the shape in its own frame. Box: 8 vertices, 12 triangles. Sphere: a UV sphere

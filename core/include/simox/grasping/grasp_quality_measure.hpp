@@ -1,7 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <simox/plugin/guarded_call.hpp>
+#include <simox/core/guarded_call.hpp>
 #include <simox/plugin/parameters.hpp>
 #include <string>
 #include <vector>

@@ -15,7 +15,7 @@ namespace simox::ik
 class SIMOX_CORE_EXPORT IkChain
 {
   public:
-    /// Throws VirtualRobotException when the problem is inconsistent (sizes, missing FK).
+    /// Throws simox::Exception when the problem is inconsistent (sizes, missing FK).
     explicit IkChain(const IkProblem& problem);
 
     Eigen::Index dof() const { return static_cast<Eigen::Index>(problem_.dof); }

@@ -7,7 +7,7 @@
 #include <functional>
 #include <simox/model/robot_data.hpp>
 #include <simox/model/robot_model.hpp>
-#include <simox/plugin/guarded_call.hpp>
+#include <simox/core/guarded_call.hpp>
 #include <simox/plugin/parameters.hpp>
 #include <string>
 #include <vector>

@@ -81,7 +81,7 @@ using RobotModelPtr = std::shared_ptr<const RobotModel>;
 /// Assembles a RobotModel from nodes given in any order, then checks and freezes it.
 ///
 /// Nodes, node sets, end effectors and sensors refer to nodes by name here; build() resolves the
-/// names, orders the tree, and throws VirtualRobotException (naming the node and, when known, the
+/// names, orders the tree, and throws simox::Exception (naming the node and, when known, the
 /// file and line it came from) for: no nodes, an unknown root, duplicate names, a child that does
 /// not exist, a node with two parents, a cycle, a node not connected to the root, unknown names
 /// in node sets / end effectors / propagations / sensors.

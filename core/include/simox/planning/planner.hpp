@@ -1,6 +1,6 @@
 #pragma once
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <cstdint>
 #include <exception>
 #include <functional>
@@ -9,7 +9,7 @@
 #include <simox/planning/planner_status.hpp>
 #include <simox/planning/state_space.hpp>
 #include <simox/planning/state_validity_checker.hpp>
-#include <simox/plugin/guarded_call.hpp>
+#include <simox/core/guarded_call.hpp>
 #include <simox/plugin/option_value.hpp>
 #include <simox/plugin/parameters.hpp>
 #include <string>
@@ -44,12 +44,12 @@ class Planner : public plugin::Parameterized<Planner>
     virtual std::string name() const = 0;
 
     /// Binds the planner to a problem's space and checker and applies `params`. Throws a
-    /// VirtualRobotException for an unknown parameter or a value of the wrong type.
+    /// simox::Exception for an unknown parameter or a value of the wrong type.
     void setup(std::shared_ptr<const StateSpace> space,
                std::shared_ptr<const StateValidityChecker> checker, const ParamMap& params = {})
     {
         if (!space || !checker)
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 "Planner::setup: expected a space and a checker, got null");
         for (const auto& [key, value] : params)
             setParam(key, value);

@@ -1,7 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <random>
 #include <string>
 
@@ -24,12 +24,12 @@ class StateSpace
         if (weights_.size() == 0)
             weights_ = Eigen::VectorXd::Ones(lower_.size());
         if (upper_.size() != lower_.size() || weights_.size() != lower_.size())
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 "StateSpace: expected bounds and weights of one size, got lower " +
                 std::to_string(lower_.size()) + ", upper " + std::to_string(upper_.size()) +
                 ", weights " + std::to_string(weights_.size()));
         if ((upper_.array() < lower_.array()).any())
-            throw VirtualRobot::VirtualRobotException(
+            throw simox::Exception(
                 "StateSpace: a lower bound exceeds its upper bound");
     }
 

@@ -72,7 +72,7 @@ class SIMOX_CORE_EXPORT Config
     /// The built-in defaults, which name only built-in implementations.
     Config();
 
-    /// Layers `file` over the values so far. Throws VirtualRobotException `FILE:LINE: message`
+    /// Layers `file` over the values so far. Throws simox::Exception `FILE:LINE: message`
     /// for a syntax error, a value of the wrong type or an unknown key.
     void mergeFile(const std::filesystem::path& file);
 
@@ -101,7 +101,7 @@ class SIMOX_CORE_EXPORT Config
     /// The files read, lowest precedence first.
     const std::vector<std::string>& files() const { return files_; }
 
-    /// Checks the selection against what `registry` found. Throws VirtualRobotException
+    /// Checks the selection against what `registry` found. Throws simox::Exception
     /// `FILE:LINE: message` for a section of an unknown kind or a backend no plugin provides,
     /// listing the backends found for that kind. Built-in defaults are not checked: a default
     /// whose implementation is missing fails when it is created.

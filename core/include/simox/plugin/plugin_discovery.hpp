@@ -1,6 +1,6 @@
 #pragma once
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
 #include <filesystem>
 #include <memory>
 #include <simox/core/export.hpp>
@@ -38,14 +38,14 @@ SIMOX_CORE_EXPORT void registerBuiltinPlugins(PluginRegistry& registry);
 SIMOX_CORE_EXPORT PluginRegistry discoverPlugins(const Config& config);
 
 /// A new object of the backend the config selects for Interface's kind, with the config's
-/// [KIND.NAME] options applied (createConfigured). Throws a VirtualRobotException when no
+/// [KIND.NAME] options applied (createConfigured). Throws a simox::Exception when no
 /// backend is selected, it cannot be created or an option is unknown or of the wrong type.
 template <class Interface>
 std::shared_ptr<Interface> createSelected(PluginRegistry& registry, const Config& config)
 {
     const std::string backend = config.backend(Interface::kPluginKind);
     if (backend.empty())
-        throw VirtualRobot::VirtualRobotException(std::string("no ") + Interface::kPluginKind +
+        throw simox::Exception(std::string("no ") + Interface::kPluginKind +
                                                   " backend is selected; set [" +
                                                   Interface::kPluginKind + "] backend = \"...\"");
     return createConfigured<Interface>(registry, config, backend);

@@ -54,7 +54,7 @@ class SIMOX_CORE_EXPORT PluginRegistry
     std::string refusalsFor(const std::string& kind, const std::string& name) const;
 
     /// A new object from the loaded plugin `name` of Interface's kind. Throws a
-    /// VirtualRobotException naming the plugin, its file and the reason when there is no such
+    /// simox::Exception naming the plugin, its file and the reason when there is no such
     /// plugin or its factory fails (the plugin is then recorded as refused).
     template <class Interface> std::shared_ptr<Interface> create(const std::string& name)
     {

@@ -23,7 +23,7 @@ struct Camera
 };
 
 /// A camera at `eye` looking at `center`; `up` is projected to be perpendicular to the view.
-/// Throws VirtualRobotException when eye == center, or up is parallel to the view direction
+/// Throws simox::Exception when eye == center, or up is parallel to the view direction
 /// and no fallback is possible.
 SIMOX_CORE_EXPORT Camera lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& center,
                                 const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());

@@ -17,7 +17,7 @@ namespace simox::visualization
 class SIMOX_CORE_EXPORT HeadlessDisplay
 {
   public:
-    /// Throws VirtualRobotException saying why no display can be had (no $DISPLAY and no Xvfb
+    /// Throws simox::Exception saying why no display can be had (no $DISPLAY and no Xvfb
     /// installed, or Xvfb failed to start within `timeoutSeconds`).
     static std::shared_ptr<HeadlessDisplay> acquire(double timeoutSeconds = 30.0);
 

@@ -31,11 +31,11 @@ struct SIMOX_CORE_EXPORT Image
 };
 
 /// Writes `image` as an 8-bit RGBA PNG. Atomic: writes PATH.tmp-XXXX next to it and renames, so
-/// a failure leaves any earlier file untouched. Throws VirtualRobotException naming the path.
+/// a failure leaves any earlier file untouched. Throws simox::Exception naming the path.
 SIMOX_CORE_EXPORT void writePng(const std::string& path, const Image& image);
 
 /// Reads an 8-bit grey, grey+alpha, RGB or RGBA non-interlaced PNG (what writePng and common
-/// tools write). Throws VirtualRobotException naming the file and what is unsupported.
+/// tools write). Throws simox::Exception naming the file and what is unsupported.
 SIMOX_CORE_EXPORT Image readPng(const std::string& path);
 
 /// A mask: 1 where the pixel differs from `background` by more than `tolerance` in any colour

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <simox/plugin/guarded_call.hpp>
+#include <simox/core/guarded_call.hpp>
 #include <simox/plugin/parameters.hpp>
 #include <simox/visualization/camera.hpp>
 #include <simox/visualization/draw_list.hpp>
@@ -26,7 +26,7 @@ struct RenderOptions
 /// CoinVisualization) through the plugin's public headers.
 ///
 /// render() may be called from any thread; a backend serialises its GL work internally if it
-/// must. It throws VirtualRobotException (naming the plugin) when no GL context can be had.
+/// must. It throws simox::Exception (naming the plugin) when no GL context can be had.
 ///
 /// Backends declare their settings with declareParam (plugin::Parameterized), set from a
 /// config's [visualization.NAME] table.

@@ -66,7 +66,7 @@ private:
 ///  - the declaration, DOCTYPE and processing instructions produce no nodes; CDATA is text;
 ///  - both quote styles; the five named entities and numeric character references;
 ///  - several top-level elements are kept (loaders look for the first with the name they want).
-/// Still an error (VirtualRobotException "FILE:LINE: Could not parse data in xml definition: ..."):
+/// Still an error (simox::Exception "FILE:LINE: Could not parse data in xml definition: ..."):
 /// a missing `>`, an element still open at the end, an end tag with nothing open, an
 /// unterminated comment or attribute value, a document with no element at all.
 class SIMOX_CORE_EXPORT Document
@@ -74,7 +74,7 @@ class SIMOX_CORE_EXPORT Document
 public:
     /// Parses `text`; `fileName` is used in messages and by Element::file().
     static Document parse(std::string_view text, const std::string& fileName);
-    /// Reads and parses a file; throws VirtualRobotException naming the file if it cannot be read.
+    /// Reads and parses a file; throws simox::Exception naming the file if it cannot be read.
     static Document parseFile(const std::string& path);
 
     Document(Document&&) noexcept;

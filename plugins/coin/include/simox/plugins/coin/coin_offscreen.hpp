@@ -16,7 +16,7 @@ namespace simox::coin
 /// The GL context is an EGL pbuffer on Mesa's surfaceless platform: no X server is needed (Coin's
 /// SoOffscreenRenderer is not used because it always starts from an indirect GLX pixmap context,
 /// which current X servers, Xvfb included, do not render into). Holds coinMutex() for the whole
-/// call, so it may be called from any thread. Throws VirtualRobotException saying why when the
+/// call, so it may be called from any thread. Throws simox::Exception saying why when the
 /// size is out of range or no GL context can be had.
 SIMOX_COIN_VISUALIZATION_EXPORT simox::visualization::Image
 renderOffscreen(SoNode& content, const simox::visualization::Camera& camera,

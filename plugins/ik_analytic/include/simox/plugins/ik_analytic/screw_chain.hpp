@@ -36,7 +36,7 @@ struct SIMOX_IK_ANALYTIC_EXPORT ScrewChain
 };
 
 /// The chain of an IkProblem that carries an engine view (model, data, jointNodes, tcp); joints
-/// outside the chain keep their values in problem.data. Throws VirtualRobotException when the
+/// outside the chain keep their values in problem.data. Throws simox::Exception when the
 /// problem has no model, or a chain joint is not revolute or propagates its value.
 SIMOX_IK_ANALYTIC_EXPORT ScrewChain extractScrewChain(const IkProblem& problem);
 

@@ -1,0 +1,62 @@
+#include "model_files.hpp"
+
+#include <VirtualRobot/RuntimeEnvironment.h>
+#include <simox/core/exception.hpp>
+
+#include <simox/xml/xml_document.hpp>
+
+#include <filesystem>
+
+namespace simox::tool
+{
+
+ModelFileKind detectModelFileKind(const std::string& file)
+{
+    std::string resolved = file;
+    if (!VirtualRobot::RuntimeEnvironment::getDataFileAbsolute(resolved))
+        throw simox::Exception(file, 0, "no such file (also searched the data paths)");
+    const xml::Document document = xml::Document::parseFile(resolved);
+    for (const auto& e : document.documentNode().children())
+    {
+        if (e->is("robot") || e->is("model"))
+            return ModelFileKind::Robot;
+        if (e->name() == "ManipulationObject")
+            return ModelFileKind::ManipulationObject;
+        if (e->name() == "Obstacle")
+            return ModelFileKind::Obstacle;
+        if (e->name() == "Scene")
+            return ModelFileKind::Scene;
+    }
+    throw simox::Exception(
+        resolved, document.root().line(),
+        "not a Simox file: expected a <Robot>, <ManipulationObject>, <Obstacle> or <Scene> element, got <" +
+            document.root().name() + ">");
+}
+
+void takeDataPaths(std::vector<std::string>& rest)
+{
+    std::vector<std::string> kept;
+    for (std::size_t i = 0; i < rest.size(); ++i)
+    {
+        std::string dir;
+        if (rest[i] == "--data-path")
+        {
+            if (i + 1 >= rest.size())
+                throw UsageError("--data-path needs a folder");
+            dir = rest[++i];
+        }
+        else if (rest[i].rfind("--data-path=", 0) == 0)
+            dir = rest[i].substr(12);
+        else
+        {
+            kept.push_back(rest[i]);
+            continue;
+        }
+        if (!std::filesystem::is_directory(dir))
+            throw UsageError("--data-path: '" + dir + "' is not a folder");
+        VirtualRobot::RuntimeEnvironment::addDataPath(dir);
+    }
+    rest = std::move(kept);
+}
+
+} // namespace simox::tool
