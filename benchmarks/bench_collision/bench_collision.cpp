@@ -9,6 +9,8 @@
 
 #include <VirtualRobot/CollisionDetection/CollisionChecker.h>
 #include <VirtualRobot/CollisionDetection/CollisionModel.h>
+#include "bench_timing.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -33,7 +35,9 @@
 namespace
 {
 
-using Clock = std::chrono::steady_clock;
+using simox::bench::Clock;
+using simox::bench::median;
+using simox::bench::nsSince;
 
 struct Row
 {
@@ -47,20 +51,6 @@ struct Row
     int collisions = 0;
     double buildMs = 0.0;
 };
-
-double median(std::vector<double> values)
-{
-    if (values.empty())
-        return 0.0;
-    std::nth_element(values.begin(),
-                     values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-    return values[values.size() / 2];
-}
-
-double nsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double, std::nano>(Clock::now() - start).count();
-}
 
 std::vector<Eigen::Isometry3d> readPoses(const std::string& file)
 {

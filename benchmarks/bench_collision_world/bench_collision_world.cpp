@@ -21,9 +21,12 @@
 #include <simox/collision/pqp_backend.hpp>
 #include <simox/collision/sample_allowed_pairs.hpp>
 #include <simox/model/kinematics.hpp>
+#include <simox/model/random_configuration.hpp>
 #include <simox/plugin/config.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_registry.hpp>
+
+#include "bench_timing.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -50,21 +53,9 @@ namespace
 {
 
 using namespace simox;
-using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> values)
-{
-    if (values.empty())
-        return 0.0;
-    std::nth_element(values.begin(),
-                     values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-    return values[values.size() / 2];
-}
-
-double nsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double, std::nano>(Clock::now() - start).count();
-}
+using simox::bench::Clock;
+using simox::bench::median;
+using simox::bench::nsSince;
 
 /// One problem: a world, the pairs to check, and the configurations to check them at.
 struct Problem
@@ -373,14 +364,7 @@ std::vector<model::RobotData> randomConfigurations(const model::RobotModel& robo
     data.enforceJointLimits = false;
     for (std::size_t i = 0; i < count; ++i)
     {
-        for (std::size_t j = 0; j < robot.jointNodes().size(); ++j)
-        {
-            const model::JointLimits& limits = robot.node(robot.jointNodes()[j]).joint.limits;
-            const double lo = limits.limitless ? -M_PI : limits.lo;
-            const double hi = limits.limitless ? M_PI : limits.hi;
-            data.q[static_cast<Eigen::Index>(j)] =
-                lo < hi ? std::uniform_real_distribution<double>(lo, hi)(generator) : lo;
-        }
+        model::randomConfiguration(robot, generator, data.q);
         model::forwardKinematics(robot, data);
         result.push_back(data);
     }

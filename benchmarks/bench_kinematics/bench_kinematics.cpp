@@ -28,6 +28,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_timing.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -42,7 +44,9 @@
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
+using simox::bench::Clock;
+using simox::bench::median;
+using simox::bench::nsSince;
 namespace kin = simox::kinematics;
 
 std::vector<std::vector<double>> readCsv(const std::string& file)
@@ -92,14 +96,6 @@ KDL::Chain kdlChain(const nlohmann::json& robot, KDL::JntArray& lo, KDL::JntArra
         hi(static_cast<unsigned>(i)) = joints[i]["limits"]["hi"];
     }
     return chain;
-}
-
-double median(std::vector<double> v)
-{
-    if (v.empty())
-        return 0.0;
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
 }
 
 // ns per call: chunks of `chunk` calls timed together, median over chunks.

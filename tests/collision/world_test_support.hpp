@@ -10,6 +10,7 @@
 #include <VirtualRobot/XML/RobotIO.h>
 #include <simox/collision/collision_world.hpp>
 #include <simox/model/kinematics.hpp>
+#include <simox/model/random_configuration.hpp>
 
 #include <random>
 #include <string>
@@ -26,14 +27,7 @@ inline std::shared_ptr<const model::RobotModel> boxBot(bool sideIgnoresUpper)
 inline void randomConfiguration(const model::RobotModel& robot, std::mt19937_64& generator,
                                 model::RobotData& data)
 {
-    for (std::size_t j = 0; j < robot.jointNodes().size(); ++j)
-    {
-        const model::JointLimits& limits = robot.node(robot.jointNodes()[j]).joint.limits;
-        const double lo = limits.limitless ? -M_PI : limits.lo;
-        const double hi = limits.limitless ? M_PI : limits.hi;
-        data.q[static_cast<Eigen::Index>(j)] =
-            lo < hi ? std::uniform_real_distribution<double>(lo, hi)(generator) : lo;
-    }
+    model::randomConfiguration(robot, generator, data.q);
     model::forwardKinematics(robot, data);
 }
 

@@ -1,6 +1,7 @@
 #include <simox/collision/sample_allowed_pairs.hpp>
 #include <simox/core/exception.hpp>
 #include <simox/model/kinematics.hpp>
+#include <simox/model/random_configuration.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -21,14 +22,7 @@ void drawConfiguration(const model::RobotModel& robot, std::uint64_t seed, std::
                            static_cast<std::uint32_t>(sample),
                            static_cast<std::uint32_t>(sample >> 32)};
     std::mt19937_64 generator(sequence);
-    for (std::size_t j = 0; j < robot.jointNodes().size(); ++j)
-    {
-        const model::Joint& joint = robot.node(robot.jointNodes()[j]).joint;
-        const double lo = joint.limits.limitless ? -M_PI : joint.limits.lo;
-        const double hi = joint.limits.limitless ? M_PI : joint.limits.hi;
-        data.q[static_cast<Eigen::Index>(j)] =
-            lo < hi ? std::uniform_real_distribution<double>(lo, hi)(generator) : lo;
-    }
+    model::randomConfiguration(robot, generator, data.q);
     model::forwardKinematics(robot, data);
 }
 
