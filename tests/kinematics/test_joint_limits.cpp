@@ -141,3 +141,29 @@ TEST(JointLimits, WithinLimitsToleratesWholeTurnsOnlyForWrappingJoints)
 
 } // namespace
 } // namespace simox::test
+
+namespace simox::test
+{
+namespace
+{
+
+TEST(JointLimits, WithinJointLimitsAllowsAValueAsItIs)
+{
+    const model::Joint bounded = revolute(-1.0, 2.0);
+    EXPECT_TRUE(model::withinJointLimits(bounded, -1.0));
+    EXPECT_TRUE(model::withinJointLimits(bounded, 2.0));
+    EXPECT_TRUE(model::withinJointLimits(bounded, 0.5));
+    EXPECT_FALSE(model::withinJointLimits(bounded, 2.0 + 1e-12));
+    EXPECT_FALSE(model::withinJointLimits(bounded, -1.0 - 1e-12));
+    EXPECT_FALSE(model::withinJointLimits(bounded, std::nan("")));
+    EXPECT_FALSE(model::withinJointLimits(bounded, std::numeric_limits<double>::infinity()));
+    // A limitless revolute joint takes any finite angle, a whole turn out or many.
+    const model::Joint limitless = revolute(-M_PI, M_PI, true);
+    EXPECT_TRUE(model::withinJointLimits(limitless, 7.0 * M_PI));
+    EXPECT_TRUE(model::withinJointLimits(limitless, -100.0));
+    EXPECT_FALSE(model::withinJointLimits(limitless, std::nan("")));
+    EXPECT_FALSE(model::withinJointLimits(limitless, -std::numeric_limits<double>::infinity()));
+}
+
+} // namespace
+} // namespace simox::test

@@ -69,13 +69,8 @@ bool RobotStateValidityChecker::withinLimits(const State& state) const
     const model::RobotModel& robot = *world_->robot();
     for (std::size_t i = 0; i < joints_.size(); ++i)
     {
-        const model::Joint& joint = robot.node(joints_[i]).joint;
-        const double value = state[static_cast<Eigen::Index>(i)];
-        if (!std::isfinite(value))
-            return false;
-        // The limit rule is written once (applyJointLimits): a value within the limits is
-        // one that rule leaves alone; a limitless joint takes any angle.
-        if (!joint.limits.limitless && model::applyJointLimits(joint, value) != value)
+        if (!model::withinJointLimits(robot.node(joints_[i]).joint,
+                                      state[static_cast<Eigen::Index>(i)]))
             return false;
     }
     return true;

@@ -179,8 +179,7 @@ void RobotNode::setLimitless(bool limitless)
 
 bool RobotNode::checkJointLimits(float value) const
 {
-    const simox::model::JointLimits& l = getModelNode().joint.limits;
-    return (isRotationalJoint() && l.limitless) || (value >= l.lo && value <= l.hi);
+    return simox::model::withinJointLimits(getModelNode().joint, value);
 }
 
 void RobotNode::respectJointLimits(float& value) const

@@ -86,6 +86,17 @@ inline bool coversFullTurn(const Joint& joint)
            (joint.limits.limitless || joint.limits.hi - joint.limits.lo >= 2.0 * M_PI - 1e-9);
 }
 
+/// Whether `value` is allowed as it is, with nothing to wrap or clamp: a limitless revolute joint
+/// takes any finite angle, every other joint a value within [lo, hi]; NaN never is.
+inline bool withinJointLimits(const Joint& joint, double value)
+{
+    if (std::isnan(value))
+        return false;
+    if (joint.type == JointType::Revolute && joint.limits.limitless)
+        return std::isfinite(value);
+    return value >= joint.limits.lo && value <= joint.limits.hi;
+}
+
 /// Applies limits as Simox does when a value is set: a fixed joint is 0, NaN becomes the middle
 /// of the range, a limitless revolute joint wraps, every other joint is clamped (limitJointValue).
 SIMOX_CORE_EXPORT double applyJointLimits(const Joint& joint, double value);
