@@ -319,12 +319,10 @@ CollisionWorldPtr CollisionWorldBuilder::build() const
     for (const auto& [first, second] : impl_->allowedByName)
         acm.allow(indexOf(first, "allow()"), indexOf(second, "allow()"), AllowedReason::User);
 
-    std::vector<BodyPair> all;
+    std::vector<BodyIndex> everyBody(n);
     for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = i + 1; j < n; ++j)
-            if (!acm.allows(static_cast<BodyIndex>(i), static_cast<BodyIndex>(j)))
-                all.emplace_back(static_cast<BodyIndex>(i), static_cast<BodyIndex>(j));
-    world->allPairs_ = PairSet(n, std::move(all));
+        everyBody[i] = static_cast<BodyIndex>(i);
+    world->allPairs_ = world->pairsWithin(BodyGroup(n, std::move(everyBody)));
     return world;
 }
 

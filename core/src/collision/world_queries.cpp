@@ -178,25 +178,10 @@ WorldCollisionResult CollisionWorld::collide(const model::RobotData& data,
                                record(a, b, hit);
                                return !request.stopAtFirst;
                            });
-    if (result.pairs.size() > 1)
-    {
-        // Sorted by pair, contacts alongside.
-        std::vector<std::size_t> order(result.pairs.size());
-        for (std::size_t i = 0; i < order.size(); ++i)
-            order[i] = i;
-        std::sort(order.begin(), order.end(),
-                  [&](std::size_t x, std::size_t y) { return result.pairs[x] < result.pairs[y]; });
-        std::vector<BodyPair> sortedPairs;
-        std::vector<PairContacts> sortedContacts;
-        for (std::size_t i : order)
-        {
-            sortedPairs.push_back(result.pairs[i]);
-            if (request.computeContacts)
-                sortedContacts.push_back(std::move(result.contacts[i]));
-        }
-        result.pairs = std::move(sortedPairs);
-        result.contacts = std::move(sortedContacts);
-    }
+    // Sorted by pair; contacts[i] belongs to pairs[i] before and after.
+    std::sort(result.pairs.begin(), result.pairs.end());
+    std::sort(result.contacts.begin(), result.contacts.end(),
+              [](const PairContacts& x, const PairContacts& y) { return x.pair < y.pair; });
     return result;
 }
 
