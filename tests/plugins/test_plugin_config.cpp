@@ -85,9 +85,9 @@ TEST_F(ConfigFiles, WithoutFilesTheBuiltInDefaultsApply)
     const Config config = loadConfig(search);
     EXPECT_EQ(config.backend("collision"), "pqp");
     EXPECT_EQ(config.backend("ik-solver"), "jacobian");
-    // No built-in yet for these: they get a default together with one.
+    EXPECT_EQ(config.backend("grasp-quality"), "wrench-space");
+    // No built-in yet for this one: it gets a default together with one.
     EXPECT_EQ(config.backend("planner"), "");
-    EXPECT_EQ(config.backend("grasp-quality"), "");
     EXPECT_EQ(config.backend("visualization"), "");
     EXPECT_TRUE(config.find("collision.backend")->origin.builtInDefault());
     EXPECT_EQ(config.find("collision.backend")->origin.toString(), "built-in default");

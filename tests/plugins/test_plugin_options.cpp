@@ -75,7 +75,7 @@ class ScaledMeasure final : public simox::grasping::GraspQualityMeasure
     simox::grasping::GraspQualityResult
     doEvaluate(const simox::grasping::GraspQualityInput& input) const override
     {
-        return {scale * static_cast<double>(input.contacts.size()), true};
+        return {scale * static_cast<double>(input.contacts.size()), true, ""};
     }
 };
 

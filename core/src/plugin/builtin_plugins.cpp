@@ -1,4 +1,5 @@
 #include <simox/collision/pqp_backend.hpp>
+#include <simox/grasping/wrench_space_measures.hpp>
 #include <simox/ik/jacobian_ik_solver.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 
@@ -19,6 +20,7 @@ void registerBuiltinPlugins(PluginRegistry& registry)
     static constexpr PluginDescriptor kJacobianIk = makeDescriptor<ik::IkSolverPlugin, ik::JacobianIkSolver>(
         "jacobian", "GenericIK: damped pseudo-inverse gradient descent with random restarts");
     registry.addBuiltin(kJacobianIk);
+    grasping::registerBuiltinQualityMeasures(registry);
 }
 
 } // namespace simox::plugin

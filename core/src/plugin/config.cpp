@@ -81,10 +81,11 @@ Config::Config()
     // Only implementations built into the core are named here, so that every default runs
     // with no optional plugin installed (tests/plugins: BuiltinDefaults). Visualization defaults
     // to none (headless); mesh loaders are chosen per file type, not by one backend. The planner
-    // (saba) and grasp-quality (wrench-space) defaults are added with their built-ins.
+    // (saba) default is added with its built-in.
     const ConfigOrigin builtIn;
     entries_["collision.backend"] = {std::string("pqp"), builtIn};
     entries_["ik-solver.backend"] = {std::string("jacobian"), builtIn};
+    entries_["grasp-quality.backend"] = {std::string("wrench-space"), builtIn};
 }
 
 const std::vector<std::string>& Config::standardKinds()

@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <simox/collision/collision_world.hpp>
+#include <simox/grasping/close_actors.hpp>
 #include <simox/math/pose.hpp>
 #include <sstream>
 
@@ -172,52 +172,71 @@ RobotConfigPtr EndEffector::getConfiguration() const
 
 void EndEffector::openActors()
 {
-    for (const auto& a : actors_)
-        a->open();
+    simox::grasping::openActorsToLimits(robot_->model(), spec_, robot_->data());
 }
 
 namespace
 {
 
-/// One joint of an actor while closing.
-struct ClosingJoint
+std::vector<SceneObjectPtr> asVector(const SceneObjectSetPtr& set)
 {
-    RobotNodePtr node;
-    float direction = 1.0f;
-    bool moving = false;
-    float travelled = 0.0f; ///< for limitless joints, which never reach a limit
-};
+    return set ? set->getSceneObjects() : std::vector<SceneObjectPtr>{};
+}
 
-/// One node with collision geometry of an actor, with the collisions that stop it.
-struct ClosingBody
+std::vector<SceneObjectPtr> asVector(const SceneObjectPtr& object)
 {
-    RobotNodePtr node;
-    std::uint8_t mode = simox::model::ConsiderAll;
-};
+    return object ? std::vector<SceneObjectPtr>{object} : std::vector<SceneObjectPtr>{};
+}
 
-struct ClosingActor
+/// The obstacles with a collision model, as grasp targets at their current poses.
+std::vector<simox::grasping::HandTarget> targetsOf(const std::vector<SceneObjectPtr>& objects)
 {
-    EndEffectorActorPtr actor;
-    std::vector<ClosingJoint> joints;
-    std::vector<ClosingBody> bodies;
-};
+    std::vector<simox::grasping::HandTarget> targets;
+    for (const SceneObjectPtr& o : objects)
+        targets.push_back({o->getName(), o->getCollisionModel()->getTriMeshModel(),
+                           simox::math::fromMatrix4f(o->getGlobalPose())});
+    return targets;
+}
 
-constexpr float kFullTurn = 6.2831853f;
+std::vector<SceneObjectPtr> withCollisionModel(const std::vector<SceneObjectPtr>& objects)
+{
+    std::vector<SceneObjectPtr> result;
+    for (const SceneObjectPtr& o : objects)
+        if (o && o->getCollisionModel() && o->getCollisionModel()->getTriMeshModel())
+            result.push_back(o);
+    return result;
+}
 
 } // namespace
+
+std::vector<EndEffector::ContactInfo> EndEffector::openActors(const SceneObjectSetPtr& obstacles,
+                                                              float stepSize)
+{
+    return moveActors(asVector(obstacles), stepSize, false);
+}
+
+std::vector<EndEffector::ContactInfo> EndEffector::openActors(const SceneObjectPtr& obstacle,
+                                                              float stepSize)
+{
+    return moveActors(asVector(obstacle), stepSize, false);
+}
 
 std::vector<EndEffector::ContactInfo> EndEffector::closeActors(const SceneObjectSetPtr& obstacles,
                                                                float stepSize)
 {
-    return closeActors(obstacles ? obstacles->getSceneObjects() : std::vector<SceneObjectPtr>{},
-                       stepSize);
+    return moveActors(asVector(obstacles), stepSize, true);
 }
 
 std::vector<EndEffector::ContactInfo> EndEffector::closeActors(const SceneObjectPtr& obstacle,
                                                                float stepSize)
 {
-    return closeActors(
-        obstacle ? std::vector<SceneObjectPtr>{obstacle} : std::vector<SceneObjectPtr>{}, stepSize);
+    return moveActors(asVector(obstacle), stepSize, true);
+}
+
+std::vector<EndEffector::ContactInfo>
+EndEffector::closeActors(const std::vector<SceneObjectPtr>& obstacles, float stepSize)
+{
+    return moveActors(obstacles, stepSize, true);
 }
 
 void EndEffector::setCollisionChecker(CollisionCheckerPtr checker)
@@ -233,221 +252,87 @@ CollisionCheckerPtr EndEffector::getCollisionChecker()
 }
 
 std::vector<EndEffector::ContactInfo>
-EndEffector::closeActors(const std::vector<SceneObjectPtr>& obstacles, float stepSize)
+EndEffector::moveActors(const std::vector<SceneObjectPtr>& obstacles, float stepSize, bool close)
 {
     if (!(stepSize > 0.0f) || !std::isfinite(stepSize))
-        throw VirtualRobotException("closeActors of end effector '" + spec_.name +
+        throw VirtualRobotException(std::string(close ? "closeActors" : "openActors") +
+                                    " of end effector '" + spec_.name +
                                     "': expected a finite step size > 0, got " +
                                     std::to_string(stepSize));
     const CollisionCheckerPtr checker = getCollisionChecker();
-
-    std::vector<SceneObjectPtr> targets;
-    for (const SceneObjectPtr& o : obstacles)
-        if (o && o->getCollisionModel())
-            targets.push_back(o);
-    std::vector<RobotNodePtr> statics;
-    for (const RobotNodePtr& n : getStatics())
-        if (n && n->getCollisionModel())
-            statics.push_back(n);
-    std::vector<ClosingActor> closing;
-    for (const EndEffectorActorPtr& actor : getActors())
-    {
-        ClosingActor c;
-        c.actor = actor;
-        for (const EndEffectorActor::ActorDefinition& d : actor->getDefinition())
-        {
-            if (d.robotNode->isJoint())
-                c.joints.push_back({d.robotNode, d.directionAndSpeed, false, 0.0f});
-            if (d.robotNode->getCollisionModel())
-                c.bodies.push_back({d.robotNode, static_cast<std::uint8_t>(d.colMode)});
-        }
-        closing.push_back(std::move(c));
-    }
-
-    // The hand as a collision world: the actors' and statics' links, the targets as objects at
-    // their poses; the checker's cache supplies the backend models. The link rule is the set
-    // queries' (adjacent links and IgnoreCollision; rigid pairs are checked).
-    simox::collision::CollisionWorldOptions rules;
-    rules.ignoreRigidPairs = false;
-    simox::collision::CollisionWorldBuilder builder(checker->getBackend(), rules);
-    builder.setModelSource([&checker](const std::shared_ptr<const simox::geometry::TriMesh>& mesh)
-                           { return checker->getBackendModel(mesh); });
-    std::vector<simox::model::NodeIndex> handNodes;
-    for (const ClosingActor& actor : closing)
-        for (const ClosingBody& body : actor.bodies)
-            handNodes.push_back(body.node->getIndex());
-    for (const RobotNodePtr& s : statics)
-        handNodes.push_back(s->getIndex());
-    builder.setRobot(robot_->modelPtr(), handNodes);
-    std::vector<simox::collision::BodyIndex> targetBodies;
-    for (std::size_t t = 0; t < targets.size(); ++t)
-        targetBodies.push_back(
-            builder.addObject("#target " + std::to_string(t) + " " + targets[t]->getName(),
-                              targets[t]->getCollisionModel()->getTriMeshModel(),
-                              simox::math::fromMatrix4f(targets[t]->getGlobalPose())));
-    const simox::collision::CollisionWorldPtr world = builder.build();
-    auto bodyOf = [&](const RobotNodePtr& node)
-    { return static_cast<simox::collision::BodyIndex>(world->linkBody(node->getIndex())); };
-    // Per actor: its bodies against the targets, and against the other actors and the statics
-    // (as the bodies' considerCollisions bits say).
-    std::vector<simox::collision::PairSet> targetPairs, handPairs;
-    for (std::size_t index = 0; index < closing.size(); ++index)
-    {
-        std::vector<simox::collision::BodyIndex> touching, againstActors, againstStatics, others,
-            staticBodies;
-        for (const ClosingBody& body : closing[index].bodies)
-        {
-            if (body.mode != simox::model::ConsiderNone)
-                touching.push_back(bodyOf(body.node));
-            if ((body.mode & simox::model::ConsiderActors) != 0)
-                againstActors.push_back(bodyOf(body.node));
-            if ((body.mode & simox::model::ConsiderStatic) != 0)
-                againstStatics.push_back(bodyOf(body.node));
-        }
-        for (std::size_t other = 0; other < closing.size(); ++other)
-            if (other != index)
-                for (const ClosingBody& body : closing[other].bodies)
-                    others.push_back(bodyOf(body.node));
-        for (const RobotNodePtr& s : statics)
-            staticBodies.push_back(bodyOf(s));
-        const std::size_t n = world->numberOfBodies();
-        targetPairs.push_back(world->pairsBetween(simox::collision::BodyGroup(n, touching),
-                                                  simox::collision::BodyGroup(n, targetBodies)));
-        const simox::collision::PairSet withActors = world->pairsBetween(
-            simox::collision::BodyGroup(n, againstActors), simox::collision::BodyGroup(n, others));
-        const simox::collision::PairSet withStatics =
-            world->pairsBetween(simox::collision::BodyGroup(n, againstStatics),
-                                simox::collision::BodyGroup(n, staticBodies));
-        std::vector<simox::collision::BodyPair> both = withActors.pairs();
-        both.insert(both.end(), withStatics.pairs().begin(), withStatics.pairs().end());
-        handPairs.emplace_back(n, std::move(both));
-    }
+    const std::vector<SceneObjectPtr> targets = withCollisionModel(obstacles);
+    // The checker's cache supplies the backend models, so repeated closing builds none.
+    simox::grasping::HandWorldOptions options;
+    options.modelSource = [&checker](const std::shared_ptr<const simox::geometry::TriMesh>& mesh)
+    { return checker->getBackendModel(mesh); };
+    const simox::grasping::HandWorld hand(robot_->modelPtr(), spec_.name, checker->getBackend(),
+                                          targetsOf(targets), options);
+    simox::grasping::CloseActorsRequest request;
+    request.stepSize = stepSize;
+    request.motion = close ? simox::grasping::ActorMotion::Close : simox::grasping::ActorMotion::Open;
     simox::collision::WorldScratch scratch;
-    // The collisions of actor `index` at the current joint values; the target hits are
-    // collected in `hits` (body, target).
-    auto actorCollides =
-        [&](std::size_t index, std::vector<std::pair<RobotNodePtr, SceneObjectPtr>>& hits)
-    {
-        hits.clear();
-        simox::collision::WorldCollisionRequest request;
-        request.scope.pairs = &targetPairs[index];
-        request.stopAtFirst = false;
-        const simox::collision::WorldCollisionResult result =
-            world->collide(robot_->data(), request, scratch);
-        for (const simox::collision::BodyPair& pair : result.pairs)
-        {
-            const bool firstIsLink =
-                world->body(pair.first).kind == simox::collision::BodyKind::Link;
-            const simox::collision::Body& link =
-                world->body(firstIsLink ? pair.first : pair.second);
-            const simox::collision::Body& target =
-                world->body(firstIsLink ? pair.second : pair.first);
-            hits.emplace_back(nodeAt(link.node), targets[target.objectSlot]);
-        }
-        if (result.collision)
-            return true;
-        return world->inCollision(robot_->data(), &handPairs[index], scratch);
-    };
+    const simox::grasping::CloseActorsResult result =
+        simox::grasping::moveActors(hand, robot_->data(), request, scratch);
 
+    const std::vector<EndEffectorActorPtr> actors = getActors();
     std::vector<ContactInfo> contacts;
-    std::vector<std::pair<RobotNodePtr, SceneObjectPtr>> hits;
-    // Each run that moved a joint brings it at least one step closer to its limit, so the
-    // runs end; the cap only guards against a joint that a propagation keeps moving back.
-    const int maxRuns = 2 + static_cast<int>(kFullTurn / stepSize);
-    for (int run = 0; run < maxRuns; ++run)
+    for (const simox::grasping::ContactInfo& c : result.contacts)
     {
-        contacts.clear();
-        for (ClosingActor& actor : closing)
-            for (ClosingJoint& joint : actor.joints)
-            {
-                joint.moving = true;
-                joint.travelled = 0.0f;
-            }
-        int rounds = 0;
-        for (bool anyMoving = true; anyMoving;)
-        {
-            anyMoving = false;
-            ++rounds;
-            for (std::size_t index = 0; index < closing.size(); ++index)
-                for (ClosingJoint& joint : closing[index].joints)
-                {
-                    if (!joint.moving)
-                        continue;
-                    const float before = joint.node->getJointValue();
-                    float after = before + stepSize * joint.direction;
-                    bool lastStep = false;
-                    if (joint.node->isLimitless())
-                    {
-                        joint.travelled += std::abs(after - before);
-                        lastStep = joint.travelled >= kFullTurn;
-                    }
-                    else
-                    {
-                        // The last step ends on the limit, so that a free hand closes fully.
-                        const float lo = joint.node->getJointLimitLo();
-                        const float hi = joint.node->getJointLimitHi();
-                        if ((joint.direction > 0.0f && before >= hi) ||
-                            (joint.direction < 0.0f && before <= lo) || joint.direction == 0.0f)
-                        {
-                            joint.moving = false;
-                            continue;
-                        }
-                        lastStep = after >= hi || after <= lo;
-                        after = std::clamp(after, lo, hi);
-                    }
-                    joint.node->setJointValue(after);
-                    if (actorCollides(index, hits))
-                    {
-                        joint.node->setJointValue(before);
-                        joint.moving = false;
-                        for (const auto& [body, obstacle] : hits)
-                            addContact(contacts, closing[index].actor, joint.node, before, after,
-                                       body, obstacle);
-                        continue;
-                    }
-                    if (lastStep)
-                        joint.moving = false;
-                    anyMoving = anyMoving || joint.moving;
-                }
-        }
-        if (rounds <= 2)
-            break;
+        ContactInfo contact;
+        contact.eef = self();
+        contact.actor = c.actor < actors.size() ? actors[c.actor] : nullptr;
+        contact.robotNode = nodeAt(c.link);
+        contact.obstacle = targets[c.target];
+        contact.distance = static_cast<float>(c.distance);
+        contact.contactPointFingerLocal = c.contactPointFingerLocal.cast<float>();
+        contact.contactPointObstacleLocal = c.contactPointObstacleLocal.cast<float>();
+        contact.contactPointFingerGlobal = c.contactPointFingerGlobal.cast<float>();
+        contact.contactPointObstacleGlobal = c.contactPointObstacleGlobal.cast<float>();
+        contact.approachDirectionGlobal = c.approachDirectionGlobal.cast<float>();
+        contacts.push_back(std::move(contact));
     }
     return contacts;
 }
 
-void EndEffector::addContact(std::vector<ContactInfo>& contacts, const EndEffectorActorPtr& actor,
-                             const RobotNodePtr& joint, float before, float after,
-                             const RobotNodePtr& body, const SceneObjectPtr& obstacle)
+void EndEffector::addStaticPartContacts(const SceneObjectPtr& obstacle,
+                                        std::vector<ContactInfo>& contacts,
+                                        const Eigen::Vector3f& approachDir, float maxDistance)
 {
+    const std::vector<SceneObjectPtr> targets = withCollisionModel(asVector(obstacle));
+    THROW_VR_EXCEPTION_IF(targets.empty(), "addStaticPartContacts of end effector '" + spec_.name +
+                                               "': expected an obstacle with a collision model");
+    const CollisionCheckerPtr checker = getCollisionChecker();
+    simox::grasping::HandWorldOptions options;
+    options.modelSource = [&checker](const std::shared_ptr<const simox::geometry::TriMesh>& mesh)
+    { return checker->getBackendModel(mesh); };
+    const simox::grasping::HandWorld hand(robot_->modelPtr(), spec_.name, checker->getBackend(),
+                                          targetsOf(targets), options);
+    std::vector<simox::grasping::ContactInfo> found;
     for (const ContactInfo& c : contacts)
-        if (c.robotNode == body && c.obstacle == obstacle)
-            return; // one contact per (finger part, obstacle)
-    ContactInfo contact;
-    contact.eef = self();
-    contact.actor = actor;
-    contact.robotNode = body;
-    contact.obstacle = obstacle;
-    // Measured with the blocked step undone: a small positive distance.
-    contact.distance = getCollisionChecker()->calculateDistance(
-        body->getCollisionModel(), obstacle->getCollisionModel(), contact.contactPointFingerGlobal,
-        contact.contactPointObstacleGlobal);
-    const Eigen::Matrix4f toObject = obstacle->getGlobalPose().inverse();
-    contact.contactPointFingerLocal =
-        (toObject * contact.contactPointFingerGlobal.homogeneous()).head<3>();
-    contact.contactPointObstacleLocal =
-        (toObject * contact.contactPointObstacleGlobal.homogeneous()).head<3>();
-    // Where the finger point goes with one more step of the blocked joint.
-    const Eigen::Matrix4f bodyPose = body->getGlobalPose();
-    const Eigen::Vector3f onBody =
-        (bodyPose.inverse() * contact.contactPointFingerGlobal.homogeneous()).head<3>();
-    joint->setJointValue(after);
-    const Eigen::Vector3f moved = (body->getGlobalPose() * onBody.homogeneous()).head<3>();
-    joint->setJointValue(before);
-    const Eigen::Vector3f direction = moved - contact.contactPointFingerGlobal;
-    if (direction.norm() > 0.0f)
-        contact.approachDirectionGlobal = direction.normalized();
-    contacts.push_back(std::move(contact));
+        if (c.obstacle == obstacle && c.robotNode)
+        {
+            simox::grasping::ContactInfo existing;
+            existing.link = c.robotNode->getIndex();
+            found.push_back(existing);
+        }
+    const std::size_t before = found.size();
+    simox::grasping::addStaticPartContacts(hand, robot_->data(), 0,
+                                           -approachDir.cast<double>(), found, maxDistance);
+    for (std::size_t i = before; i < found.size(); ++i)
+    {
+        const simox::grasping::ContactInfo& c = found[i];
+        ContactInfo contact;
+        contact.eef = self();
+        contact.robotNode = nodeAt(c.link);
+        contact.obstacle = obstacle;
+        contact.distance = static_cast<float>(c.distance);
+        contact.contactPointFingerLocal = c.contactPointFingerLocal.cast<float>();
+        contact.contactPointObstacleLocal = c.contactPointObstacleLocal.cast<float>();
+        contact.contactPointFingerGlobal = c.contactPointFingerGlobal.cast<float>();
+        contact.contactPointObstacleGlobal = c.contactPointObstacleGlobal.cast<float>();
+        contact.approachDirectionGlobal = c.approachDirectionGlobal.cast<float>();
+        contacts.push_back(std::move(contact));
+    }
 }
 
 std::string EndEffector::toString() const

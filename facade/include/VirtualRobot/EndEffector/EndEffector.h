@@ -65,13 +65,18 @@ class SIMOX_FACADE_EXPORT EndEffector
     /// The actors' joint values as a configuration.
     RobotConfigPtr getConfiguration() const;
 
-    /// Moves every actor joint to its opening limit.
+    /// Moves every actor joint to its opening limit, without collision checks.
     void openActors();
-    /// Closes the actors until they collide, as Simox does: each round steps every moving
-    /// joint by `stepSize` * its direction (rad, or mm for prismatic joints) and tests its
-    /// actor's bodies against `obstacles` (any considerCollisions but None), the other actors
-    /// (Actors bit) and the statics (Static bit). A collision undoes that step and blocks the
-    /// joint; the last step ends exactly on the joint limit. When a run took more than two
+    /// Simox's openActors(obstacles, step): closeActors against the joints' directions, so a
+    /// finger stops where it would hit an obstacle, another actor or a static part.
+    std::vector<ContactInfo> openActors(const SceneObjectSetPtr& obstacles, float stepSize = 0.02f);
+    std::vector<ContactInfo> openActors(const SceneObjectPtr& obstacle, float stepSize = 0.02f);
+    /// Closes the actors until they collide (simox::grasping::moveActors over this robot's data
+    /// and a hand world of the obstacles; see there for the rules): each round steps every
+    /// moving joint by `stepSize` * its direction (rad, or mm for prismatic joints) and tests
+    /// its actor's bodies against `obstacles` (any considerCollisions but None), the other
+    /// actors (Actors bit) and the statics (Static bit). A collision undoes that step and blocks
+    /// the joint; the last step ends exactly on the joint limit. When a run took more than two
     /// rounds it is repeated from the reached pose (blocked joints may be free by then).
     /// Returns one contact per (finger body, obstacle), measured with the blocked step undone:
     /// closest points (global, and in the obstacle's frame), their small distance, and the
@@ -82,6 +87,11 @@ class SIMOX_FACADE_EXPORT EndEffector
     std::vector<ContactInfo> closeActors(const SceneObjectPtr& obstacle, float stepSize = 0.02f);
     std::vector<ContactInfo> closeActors(const std::vector<SceneObjectPtr>& obstacles,
                                          float stepSize = 0.02f);
+    /// Adds a contact for each static part (palm) within `maxDistance` mm of `obstacle`, with
+    /// approach direction -approachDir (Simox: approachDir points away from the object, as the
+    /// approach movement's surface normal does).
+    void addStaticPartContacts(const SceneObjectPtr& obstacle, std::vector<ContactInfo>& contacts,
+                               const Eigen::Vector3f& approachDir, float maxDistance = 3.0f);
 
     /// The checker closeActors() uses; by default one built-in (`pqp`) checker per end effector,
     /// created on first use, so repeated closing reuses its collision models.
@@ -97,9 +107,9 @@ class SIMOX_FACADE_EXPORT EndEffector
     void setSpec(simox::model::EndEffectorSpec spec);
     RobotNodePtr nodeAt(simox::model::NodeIndex index) const;
     EndEffectorPtr self() const;
-    void addContact(std::vector<ContactInfo>& contacts, const EndEffectorActorPtr& actor,
-                    const RobotNodePtr& joint, float before, float after, const RobotNodePtr& body,
-                    const SceneObjectPtr& obstacle);
+    /// Closes (or opens) through simox::grasping::moveActors with a hand world of `obstacles`.
+    std::vector<ContactInfo> moveActors(const std::vector<SceneObjectPtr>& obstacles,
+                                        float stepSize, bool close);
 
     Robot* robot_;
     simox::model::EndEffectorSpec spec_;

@@ -4,33 +4,41 @@
 #include <VirtualRobot/VirtualRobot.h>
 #include <map>
 #include <VirtualRobot/export.h>
+#include <simox/grasping/grasp.hpp>
 #include <string>
+#include <utility>
 
 namespace VirtualRobot
 {
 
 /// A grasp of an object by one end effector of one robot type: the object's pose in the TCP
-/// frame, T = G_tcp⁻¹ · G_object (spec §7), plus how it was made and how good it is.
+/// frame, T = G_tcp⁻¹ · G_object (spec §7), plus how it was made and how good it is. A thin
+/// wrapper of the engine's simox::grasping::Grasp (which also keeps the contacts).
 class SIMOX_FACADE_EXPORT Grasp
 {
   public:
     Grasp(const std::string& name, const std::string& robotType, const std::string& eef,
           const Eigen::Matrix4f& poseInTCPCoordSystem, const std::string& creationMethod = "",
           float quality = 0.0f, const std::string& eefPreshape = "");
+    explicit Grasp(simox::grasping::Grasp grasp) : grasp_(std::move(grasp)) {}
 
-    const std::string& getName() const { return name_; }
-    void setName(const std::string& name) { name_ = name; }
-    const std::string& getRobotType() const { return robotType_; }
-    const std::string& getEefName() const { return eef_; }
-    const std::string& getCreationMethod() const { return creationMethod_; }
-    float getQuality() const { return quality_; }
-    void setQuality(float quality) { quality_ = quality; }
-    const std::string& getPreshapeName() const { return preshape_; }
-    void setPreshape(const std::string& preshapeName) { preshape_ = preshapeName; }
+    const std::string& getName() const { return grasp_.name; }
+    void setName(const std::string& name) { grasp_.name = name; }
+    const std::string& getRobotType() const { return grasp_.robotType; }
+    const std::string& getEefName() const { return grasp_.endEffector; }
+    const std::string& getCreationMethod() const { return grasp_.creationMethod; }
+    float getQuality() const { return static_cast<float>(grasp_.quality); }
+    void setQuality(float quality) { grasp_.quality = quality; }
+    const std::string& getPreshapeName() const { return grasp_.preshape; }
+    void setPreshape(const std::string& preshapeName) { grasp_.preshape = preshapeName; }
 
     /// T: the object's pose in the TCP frame.
-    const Eigen::Matrix4f& getTransformation() const { return transformation_; }
-    void setTransformation(const Eigen::Matrix4f& tcpToObject) { transformation_ = tcpToObject; }
+    Eigen::Matrix4f getTransformation() const;
+    void setTransformation(const Eigen::Matrix4f& tcpToObject);
+
+    /// The engine's grasp (double precision, contacts, force closure).
+    const simox::grasping::Grasp& grasp() const { return grasp_; }
+    simox::grasping::Grasp& grasp() { return grasp_; }
 
     /// The TCP pose that realises the grasp for an object at `objectPose`: objectPose · T⁻¹.
     Eigen::Matrix4f getTcpPoseGlobal(const Eigen::Matrix4f& objectPose) const;
@@ -41,11 +49,8 @@ class SIMOX_FACADE_EXPORT Grasp
     Eigen::Matrix4f getTargetPoseGlobal(const RobotPtr& robot) const;
 
     /// Hand joint values for this grasp (node name -> rad).
-    const std::map<std::string, float>& getConfiguration() const { return configuration_; }
-    void setConfiguration(const std::map<std::string, float>& configuration)
-    {
-        configuration_ = configuration;
-    }
+    std::map<std::string, float> getConfiguration() const;
+    void setConfiguration(const std::map<std::string, float>& configuration);
 
     GraspPtr clone() const;
     /// <Grasp name quality Creation [Preshape]> with <Transform><Matrix4x4> (rows c1..c4) and an
@@ -54,14 +59,7 @@ class SIMOX_FACADE_EXPORT Grasp
     void print(bool printDecoration = true) const;
 
   private:
-    std::string name_;
-    std::string robotType_;
-    std::string eef_;
-    Eigen::Matrix4f transformation_;
-    std::string creationMethod_;
-    float quality_;
-    std::string preshape_;
-    std::map<std::string, float> configuration_;
+    simox::grasping::Grasp grasp_;
 };
 
 } // namespace VirtualRobot

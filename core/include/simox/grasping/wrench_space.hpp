@@ -1,0 +1,93 @@
+#pragma once
+// Grasp and object wrench spaces: the 6-D wrenches of friction cones at contacts, their convex
+// hull (qhull), and the numbers read off the hull (epsilon, volume, force closure).
+
+#include <simox/core/export.hpp>
+#include <simox/geometry/tri_mesh.hpp>
+#include <simox/grasping/grasp_contact.hpp>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace simox::grasping
+{
+
+/// (force, torque): force in units of the unit force, torque about the object's centre divided by
+/// half the object's size in metres (so force and torque parts have comparable ranges).
+using Wrench = Eigen::Matrix<double, 6, 1>;
+
+struct WrenchSpaceSettings
+{
+    /// Coulomb friction coefficient: the cone's half-angle is atan(mu).
+    double mu = 0.35;
+    /// Force directions sampled around each cone's rim.
+    int coneSamples = 8;
+    /// The magnitude of every contact force.
+    double unitForce = 1.0;
+    /// Simox's cone: rim radius cos(atan mu) instead of sin(atan mu), so a 45-degree cone
+    /// whatever mu is (docs/grasping.md).
+    bool simoxCone = false;
+};
+
+/// The wrenches of one contact's friction cone appended to `out`: one per rim direction (just
+/// the normal force when mu = 0), force g pushing into the object, wrench (g, k p x g) with
+/// p = position - center in metres and k = 2 / (objectSize in m) (1 for size 0). A contact with
+/// force <= 0 (a finger that does not push into the object) adds nothing.
+SIMOX_CORE_EXPORT void appendContactWrenches(const GraspContact& contact,
+                                             const Eigen::Vector3d& center, double objectSize,
+                                             const WrenchSpaceSettings& settings,
+                                             std::vector<Wrench>& out);
+
+SIMOX_CORE_EXPORT std::vector<Wrench> contactWrenches(const std::vector<GraspContact>& contacts,
+                                                      const Eigen::Vector3d& center,
+                                                      double objectSize,
+                                                      const WrenchSpaceSettings& settings);
+
+/// The convex hull of a set of wrenches.
+struct WrenchHull
+{
+    struct Facet
+    {
+        /// Outward unit normal; a point x lies at signed distance normal.x + offset.
+        Wrench normal = Wrench::Zero();
+        double offset = 0.0;
+    };
+    /// False when there was no 6-D hull: too few or non-finite wrenches, or qhull failed.
+    bool valid = false;
+    /// Why there is no hull ("" when there is one).
+    std::string reason;
+    std::vector<Facet> facets;
+    double volume = 0.0;
+    /// Mean of the hull's vertices.
+    Wrench vertexCentroid = Wrench::Zero();
+    std::size_t numberOfVertices = 0;
+
+    /// The Ferrari-Canny epsilon: the distance from the origin to the nearest facet when the
+    /// origin is inside, 0 otherwise (and without a hull).
+    SIMOX_CORE_EXPORT double epsilon() const;
+    /// True when the origin is inside by more than `margin` (strict force closure).
+    SIMOX_CORE_EXPORT bool containsOriginStrictly(double margin = 1e-6) const;
+    /// Simox's minOffset: the distance from the vertex centroid to the nearest facet plane,
+    /// facets with the centroid outside skipped; 0 without a hull.
+    SIMOX_CORE_EXPORT double minOffsetFromCentroid() const;
+    /// Simox's force-closure test: every facet has the origin at signed distance <= tolerance
+    /// (inside or on the boundary).
+    SIMOX_CORE_EXPORT bool containsOriginSimox(double tolerance = 1e-4) const;
+};
+
+/// The 6-D convex hull of `points` (qhull, joggled input "QJ", so the facets are simplices).
+/// Never throws for bad points: fewer than 7, a non-finite one, or a qhull failure give
+/// valid = false and the reason.
+SIMOX_CORE_EXPORT WrenchHull wrenchHull(const std::vector<Wrench>& points);
+
+/// The surface contacts of the object wrench space: the centroid and outward normal of up to
+/// `maxFaces` distinct faces of `mesh` (all when it has fewer; otherwise chosen at random with
+/// `seed`), force 1. Degenerate faces (no area) are skipped.
+SIMOX_CORE_EXPORT std::vector<GraspContact> surfaceContacts(const geometry::TriMesh& mesh,
+                                                            std::size_t maxFaces,
+                                                            std::uint64_t seed);
+
+} // namespace simox::grasping
