@@ -3,6 +3,7 @@
 // front of the open hand, and contacts compared across runs.
 
 #include <simox/collision/collision_world.hpp>
+#include <simox/collision/pqp_backend.hpp>
 #include <simox/grasping/close_actors.hpp>
 #include <simox/grasping/hand_world.hpp>
 #include <simox/math/pose.hpp>

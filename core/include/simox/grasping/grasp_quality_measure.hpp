@@ -60,6 +60,8 @@ class SIMOX_CORE_EXPORT GraspObject
     mutable std::map<std::string, std::shared_ptr<const ObjectPreparation>> preparations_;
 };
 
+using GraspObjectPtr = std::shared_ptr<const GraspObject>;
+
 struct GraspQualityInput
 {
     std::vector<GraspContact> contacts;
