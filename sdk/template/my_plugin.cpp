@@ -27,16 +27,24 @@ class MyPlanner final : public simox::planning::Planner
     std::string name() const override { return "my-planner"; }
 
   protected:
-    simox::planning::PlannerResult doSolve(const simox::planning::State& start,
-                                           const simox::planning::State& goal,
-                                           double timeLimitSeconds) override
+    simox::planning::PlannerResult doSolve(const simox::planning::ProblemDefinition& problem,
+                                           simox::planning::Termination& termination) override
     {
-        static_cast<void>(timeLimitSeconds);
-        // space() and checker() describe the problem; report failures in the status.
-        if (!checker().isValid(space().interpolate(start, goal, 0.5)))
-            return {{simox::planning::PlannerStatus::Code::Timeout, "the straight line is blocked"},
+        static_cast<void>(termination); // poll termination.shouldStop(i) in a loop
+        // space() describes the problem, isValid() / checkMotion() check through the shared
+        // motion validator; report failures in the status.
+        const auto* goal = dynamic_cast<const simox::planning::GoalState*>(problem.goal.get());
+        if (!goal)
+            return {{simox::planning::PlannerStatus::Code::InvalidRequest, "needs a goal state"},
+                    {},
                     {}};
-        return {{simox::planning::PlannerStatus::Code::ExactSolution, ""}, {start, goal}};
+        if (!checkMotion(problem.start, goal->state()))
+            return {{simox::planning::PlannerStatus::Code::Timeout, "the straight line is blocked"},
+                    {},
+                    {}};
+        return {{simox::planning::PlannerStatus::Code::ExactSolution, ""},
+                {problem.start, goal->state()},
+                {}};
     }
 
   private:

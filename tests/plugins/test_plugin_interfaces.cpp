@@ -73,11 +73,13 @@ class StraightPlanner final : public simox::planning::Planner
     bool throwInSolve = false;
 
   protected:
-    simox::planning::PlannerResult doSolve(const State& start, const State& goal, double) override
+    simox::planning::PlannerResult doSolve(const simox::planning::ProblemDefinition& problem,
+                                           simox::planning::Termination&) override
     {
         if (throwInSolve)
             throw std::runtime_error("out of memory, pretend");
-        return {{PlannerStatus::Code::ExactSolution, ""}, {start, goal}};
+        const auto& goal = dynamic_cast<const simox::planning::GoalState&>(*problem.goal);
+        return {{PlannerStatus::Code::ExactSolution, ""}, {problem.start, goal.state()}, {}};
     }
 };
 
@@ -192,7 +194,7 @@ TEST(PlannerInterface, ReportsFailuresAsStatusesNotExceptions)
     planner.throwInSolve = true;
     auto crashed = planner.solve(Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.2, 0.2), 1.0);
     EXPECT_EQ(crashed.status.code, PlannerStatus::Code::Error);
-    EXPECT_EQ(crashed.status.toString(), "error: out of memory, pretend");
+    EXPECT_EQ(crashed.status.toString(), "error: planner plugin 'straight': out of memory, pretend");
 }
 
 TEST(StateSpace, MeasuresWeightedDistanceAndInterpolates)

@@ -1,39 +1,60 @@
 #pragma once
+// Plugin kind "planner": a single-query motion planner over a SpaceInformation, robot-agnostic
+// (as in OMPL). Built-in: rrt, birrt, ik-rrt; plugins add more (ompl, a third party's).
 
 #include <simox/core/exception.hpp>
-#include <cstdint>
-#include <exception>
-#include <functional>
-#include <map>
-#include <memory>
-#include <simox/planning/planner_status.hpp>
-#include <simox/planning/state_space.hpp>
-#include <simox/planning/state_validity_checker.hpp>
+#include <simox/core/export.hpp>
 #include <simox/core/guarded_call.hpp>
+#include <simox/planning/planner_data.hpp>
+#include <simox/planning/planner_status.hpp>
+#include <simox/planning/problem_definition.hpp>
+#include <simox/planning/space_information.hpp>
+#include <simox/planning/termination.hpp>
 #include <simox/plugin/option_value.hpp>
 #include <simox/plugin/parameters.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace simox::planning
 {
 
+struct PlannerStatistics
+{
+    std::uint64_t iterations = 0;
+    /// States checked for validity (the motion validator's checks included).
+    std::size_t statesChecked = 0;
+    /// Vertices in the planner's trees or graph at the end.
+    std::size_t vertices = 0;
+    /// Wall-clock time of solve(), the final re-check included.
+    double timeMs = 0.0;
+};
+
 struct PlannerResult
 {
     PlannerStatus status;
-    /// From start to goal (or to the state nearest the goal for an approximate solution);
-    /// empty without a solution. Consecutive states are connected by straight segments.
+    /// From start to goal; empty without a solution. Consecutive states are joined by straight
+    /// motions in the space (the shorter arc for wrapping dimensions).
     std::vector<State> path;
+    PlannerStatistics stats;
 };
 
-/// Plugin kind "planner": a single-query motion planner over a StateSpace, robot-agnostic.
+/// Use: setup(spaceInformation, params), then solve(problem, termination) as often as needed.
+/// Planners declare their parameters by name (declareParam) so that configs, GUIs and
+/// `simox config` set and list them. One planner object serves one thread; many planners may
+/// share one SpaceInformation.
 ///
-/// Use: setup(space, checker, params), then solve(start, goal, timeLimit) as often as needed.
-/// Planners declare their parameters by name (declareParam, as in OMPL) so that configs,
-/// GUIs and `simox config` can set and list them. One planner object serves one thread.
-class Planner : public plugin::Parameterized<Planner>
+/// solve() checks the request (start valid, goal valid or sampleable, a termination that can
+/// end), runs the planner, and re-checks every returned path at a quarter of the motion
+/// validator's resolution before calling it a solution: a path that fails is reported as an
+/// Error naming the planner, never as a result.
+class SIMOX_CORE_EXPORT Planner : public plugin::Parameterized<Planner>
 {
   public:
     static constexpr const char* kPluginKind = "planner";
@@ -43,74 +64,75 @@ class Planner : public plugin::Parameterized<Planner>
 
     virtual std::string name() const = 0;
 
-    /// Binds the planner to a problem's space and checker and applies `params`. Throws a
-    /// simox::Exception for an unknown parameter or a value of the wrong type.
+    /// Binds the planner to a space and applies `params`. Throws simox::Exception for a null
+    /// space information, an unknown parameter or a value of the wrong type.
+    void setup(SpaceInformationPtr spaceInformation, const ParamMap& params = {});
+    /// The same over a space and a checker, edges checked at SpaceInformation's default
+    /// resolution.
     void setup(std::shared_ptr<const StateSpace> space,
-               std::shared_ptr<const StateValidityChecker> checker, const ParamMap& params = {})
+               std::shared_ptr<const StateValidityChecker> checker, const ParamMap& params = {});
+
+    PlannerResult solve(const ProblemDefinition& problem, const TerminationCondition& termination);
+    /// From `start` to the state `goal` within `timeLimitSeconds` of wall-clock time.
+    PlannerResult solve(const State& start, const State& goal, double timeLimitSeconds);
+
+    /// The trees or graph of the last solve().
+    PlannerData plannerData() const
     {
-        if (!space || !checker)
-            throw simox::Exception(
-                "Planner::setup: expected a space and a checker, got null");
-        for (const auto& [key, value] : params)
-            setParam(key, value);
-        space_ = std::move(space);
-        checker_ = std::move(checker);
-        plugin::guardedCall(kPluginKind, name(), [&] { onSetup(); });
+        PlannerData data;
+        plugin::guardedCall(kPluginKind, name(), [&] { getPlannerData(data); });
+        return data;
     }
 
-    /// Plans from `start` to `goal` within `timeLimitSeconds` of wall-clock time. Reports
-    /// every failure, including exceptions inside the planner, in the status.
-    PlannerResult solve(const State& start, const State& goal, double timeLimitSeconds)
-    {
-        PlannerResult failure;
-        if (!space_)
-        {
-            failure.status = {PlannerStatus::Code::NotSetUp, "call setup() first"};
-            return failure;
-        }
-        if (!space_->satisfiesBounds(start) || !checker_->isValid(start))
-        {
-            failure.status = {PlannerStatus::Code::InvalidStart,
-                              "the start is out of bounds or invalid"};
-            return failure;
-        }
-        if (!space_->satisfiesBounds(goal) || !checker_->isValid(goal))
-        {
-            failure.status = {PlannerStatus::Code::InvalidGoal,
-                              "the goal is out of bounds or invalid"};
-            return failure;
-        }
-        try
-        {
-            return doSolve(start, goal, timeLimitSeconds);
-        }
-        catch (const std::exception& e)
-        {
-            failure.status = {PlannerStatus::Code::Error, e.what()};
-        }
-        catch (...)
-        {
-            failure.status = {PlannerStatus::Code::Error, "unknown exception"};
-        }
-        return failure;
-    }
+    bool isSetUp() const { return static_cast<bool>(si_); }
+    const SpaceInformationPtr& spaceInformationPtr() const { return si_; }
 
     // setParam / setParams / param / params / declareParam: plugin::Parameterized.
 
   protected:
-    /// Called at the end of setup(), e.g. to size buffers. space() and checker() are set.
+    /// Called at the end of setup(); spaceInformation() is set.
     virtual void onSetup() {}
 
-    /// The planner itself. start and goal are valid and inside the bounds.
-    virtual PlannerResult doSolve(const State& start, const State& goal,
-                                  double timeLimitSeconds) = 0;
+    /// The planner itself. The start is valid; a GoalState's state is valid; a GoalSampler was
+    /// reset(). Poll termination.shouldStop(iterations) once per iteration; put the reason in
+    /// the status when it stops. Count checks through isValid() / checkMotion() / walkMotion()
+    /// below (or add to counter() when checking otherwise).
+    virtual PlannerResult doSolve(const ProblemDefinition& problem, Termination& termination) = 0;
 
-    const StateSpace& space() const { return *space_; }
-    const StateValidityChecker& checker() const { return *checker_; }
+    /// Appends the last solve's vertices; planners that keep no trees leave it empty.
+    virtual void getPlannerData(PlannerData& /*data*/) const {}
+
+    const SpaceInformation& spaceInformation() const { return *si_; }
+    const StateSpace& space() const { return si_->space(); }
+
+    bool isValid(const State& state) { return si_->isValid(state, &counter_); }
+    bool checkMotion(const State& from, const State& to)
+    {
+        return si_->checkMotion(from, to, &counter_);
+    }
+    MotionProgress walkMotion(const State& from, const State& to)
+    {
+        return si_->walkMotion(from, to, &counter_);
+    }
+    CheckCounter& counter() { return counter_; }
+
+    /// The first segment of `path` with an invalid state at the final re-check's resolution (a
+    /// quarter of the motion validator's), or nothing. Planners run it on a path before they
+    /// return it and, where it fails, drop the edge and search on: a motion can pass the
+    /// coarser check while clipping an obstacle's corner.
+    std::optional<std::size_t> firstFailingSegment(const std::vector<State>& path);
+    /// The final re-check's step.
+    double recheckResolution() const { return si_->resolution() / 4.0; }
 
   private:
-    std::shared_ptr<const StateSpace> space_;
-    std::shared_ptr<const StateValidityChecker> checker_;
+    PlannerResult checkedSolve(const ProblemDefinition& problem,
+                               const TerminationCondition& termination);
+    /// "" when `path` runs from `start` to the goal through valid motions at a quarter of the
+    /// resolution; otherwise what failed.
+    std::string verifyPath(const ProblemDefinition& problem, const std::vector<State>& path) const;
+
+    SpaceInformationPtr si_;
+    CheckCounter counter_;
 };
 
 } // namespace simox::planning

@@ -16,6 +16,7 @@ struct PlannerStatus
         InvalidStart,        ///< the start is out of bounds or invalid
         InvalidGoal,         ///< the goal is out of bounds or invalid
         NotSetUp,            ///< solve() before setup()
+        InvalidRequest,      ///< a malformed request (state size, no goal, no way to stop)
         Error,               ///< the planner failed; see message
     };
 
@@ -40,6 +41,8 @@ struct PlannerStatus
             return "invalid goal";
         case Code::NotSetUp:
             return "not set up";
+        case Code::InvalidRequest:
+            return "invalid request";
         case Code::Error:
             return "error";
         }

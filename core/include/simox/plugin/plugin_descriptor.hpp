@@ -15,7 +15,8 @@ namespace simox::plugin
 /// factory, and the layout of the plugin interfaces the factories return. The registry refuses a
 /// plugin whose descriptor carries a different value. Bump it whenever one of those changes.
 /// 2: the interfaces derive from plugin::Parameterized (declared parameters).
-constexpr std::uint32_t kPluginAbiVersion = 2;
+/// 3: planners work on a SpaceInformation and a ProblemDefinition (goals, termination, stats).
+constexpr std::uint32_t kPluginAbiVersion = 3;
 
 /// The name of the one symbol a plugin library exports (read with boost::dll).
 constexpr const char* kDescriptorSymbol = "simox_plugin_descriptor";
