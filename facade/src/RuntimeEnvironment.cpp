@@ -1,4 +1,7 @@
 #include <VirtualRobot/RuntimeEnvironment.h>
+
+#include <simox/io/load_options.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -185,29 +188,14 @@ void RuntimeEnvironment::addKeyValuePair(const std::string& key, const std::stri
 
 bool RuntimeEnvironment::getDataFileAbsolute(std::string& fileName)
 {
-    if (fileName.empty())
+    // The engine's rule (simox::io::findDataFile), over this program's data paths.
+    const std::vector<std::string> paths = getDataPaths();
+    const std::optional<fs::path> found =
+        simox::io::findDataFile(fileName, std::vector<fs::path>(paths.begin(), paths.end()));
+    if (!found)
         return false;
-    std::error_code ec;
-    if (fs::is_regular_file(fileName, ec))
-    {
-        fileName = normalised(fileName);
-        return true;
-    }
-    // Simox joined with Boost.Filesystem v3, which appends even "/robots/x.xml" (spec 2.1).
-    const std::size_t start = fileName.find_first_not_of('/');
-    if (start == std::string::npos)
-        return false;
-    const std::string relative = fileName.substr(start);
-    for (const std::string& dataPath : getDataPaths())
-    {
-        const fs::path candidate = fs::path(dataPath) / relative;
-        if (fs::is_regular_file(candidate, ec))
-        {
-            fileName = candidate.lexically_normal().string();
-            return true;
-        }
-    }
-    return false;
+    fileName = found->string();
+    return true;
 }
 
 void RuntimeEnvironment::print()

@@ -1,13 +1,13 @@
 #include <VirtualRobot/XML/RobotIO.h>
 
-#include "robot_reader.hpp"
-#include "robot_writer.hpp"
+#include "load_defaults.hpp"
 
 #include <VirtualRobot/Robot.h>
-#include <VirtualRobot/RuntimeEnvironment.h>
 #include <VirtualRobot/VirtualRobotException.h>
 
 #include <simox/core/atomic_file.hpp>
+#include <simox/io/robot_reader.hpp>
+#include <simox/io/robot_writer.hpp>
 
 #include <filesystem>
 
@@ -17,21 +17,19 @@ namespace fs = std::filesystem;
 
 namespace
 {
-simox::WarningSink sinkOf(const RobotIO::LoadOptions& options)
+simox::io::LoadOptions engineOptionsOf(const RobotIO::LoadOptions& options)
 {
-    return options.warnings ? options.warnings : simox::stderrWarningSink();
+    simox::io::LoadOptions engine = xmlio::engineLoadOptions(
+        options.strict, options.warnings, options.meshLoaders, options.description != RobotIO::eStructure);
+    engine.robotDescription = xmlio::toEngine(options.description);
+    return engine;
 }
 } // namespace
 
 std::shared_ptr<const simox::model::RobotModel> RobotIO::loadRobotModel(const std::string& filename,
                                                                         const LoadOptions& options)
 {
-    std::string resolved = filename;
-    if (!RuntimeEnvironment::getDataFileAbsolute(resolved))
-        throw VirtualRobotException(filename, 0, "cannot open robot file: no such file (also searched the data paths)");
-    const simox::xml::Document document = simox::xml::Document::parseFile(resolved);
-    xmlio::RobotReader reader(options, sinkOf(options));
-    return reader.read(document, fs::path(resolved).parent_path().string(), resolved);
+    return simox::io::loadRobotModel(filename, engineOptionsOf(options));
 }
 
 std::shared_ptr<const simox::model::RobotModel> RobotIO::loadRobotModel(const std::string& filename)
@@ -60,14 +58,12 @@ RobotPtr RobotIO::createRobotFromString(const std::string& xml, const std::strin
     LoadOptions options;
     options.description = loadMode;
     options.strict = xmlio::defaultStrictMeshLoading();
-    const simox::xml::Document document = simox::xml::Document::parse(xml, "<string>");
-    xmlio::RobotReader reader(options, sinkOf(options));
-    return Robot::create(reader.read(document, basePath, ""));
+    return Robot::create(simox::io::loadRobotModelFromString(xml, basePath, engineOptionsOf(options)));
 }
 
 std::string RobotIO::toXML(const Robot& robot, bool storeEEF, bool storeRNS, bool storeSensors)
 {
-    return xmlio::writeRobot(robot.model(), robot.data(), {storeEEF, storeRNS, storeSensors});
+    return simox::io::writeRobot(robot.model(), robot.data(), {storeEEF, storeRNS, storeSensors});
 }
 
 bool RobotIO::saveXML(RobotPtr robot, const std::string& filename, const std::string& basePath,

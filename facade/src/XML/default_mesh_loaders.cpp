@@ -1,10 +1,11 @@
-#include "robot_reader.hpp"
+#include "load_defaults.hpp"
 
 #include <simox/geometry/mesh_loader_set.hpp>
 #include <simox/plugin/config.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_registry.hpp>
 
+#include <VirtualRobot/RuntimeEnvironment.h>
 #include <VirtualRobot/VirtualRobotException.h>
 
 #include <iostream>
@@ -48,5 +49,32 @@ const DefaultLoadSettings& defaultLoadSettings()
 const simox::geometry::MeshLoaderSet& defaultMeshLoaders() { return defaultLoadSettings().loaders; }
 
 bool defaultStrictMeshLoading() { return defaultLoadSettings().strict; }
+
+simox::io::RobotDescription toEngine(RobotIO::RobotDescription description)
+{
+    switch (description)
+    {
+    case RobotIO::eCollisionModel:
+        return simox::io::RobotDescription::CollisionModel;
+    case RobotIO::eStructure:
+        return simox::io::RobotDescription::Structure;
+    case RobotIO::eFull:
+        break;
+    }
+    return simox::io::RobotDescription::Full;
+}
+
+simox::io::LoadOptions engineLoadOptions(bool strict, const simox::WarningSink& warnings,
+                                         const simox::geometry::MeshLoaderSet* meshLoaders,
+                                         bool loadsMeshes)
+{
+    simox::io::LoadOptions options;
+    for (const std::string& path : RuntimeEnvironment::getDataPaths())
+        options.dataPaths.emplace_back(path);
+    options.strict = strict;
+    options.warnings = warnings ? warnings : simox::stderrWarningSink();
+    options.meshLoaders = meshLoaders ? meshLoaders : loadsMeshes ? &defaultMeshLoaders() : nullptr;
+    return options;
+}
 
 } // namespace VirtualRobot::xmlio

@@ -1,7 +1,7 @@
 #pragma once
 // Object descriptions <-> the facade's Obstacle / ManipulationObject. Internal to the library.
 
-#include "object_reader.hpp"
+#include <simox/io/object_spec.hpp>
 
 #include <VirtualRobot/VirtualRobot.h>
 
@@ -9,6 +9,11 @@
 
 namespace VirtualRobot::xmlio
 {
+
+using simox::io::GraspSetSpec;
+using simox::io::GraspSpec;
+using simox::io::ObjectKind;
+using simox::io::ObjectSpec;
 
 /// Builds the facade object of a finished description (meshes loaded). Geometry declarations
 /// are remembered (object_geometry_sources.hpp) so that saving refers to the same files.

@@ -1,13 +1,16 @@
-#include "robot_writer.hpp"
+#include <simox/io/robot_writer.hpp>
 
 #include "xml_reading.hpp"
+#include "xml_writing.hpp"
 
 #include <simox/model/kinematics.hpp>
 
 #include <sstream>
 #include <variant>
 
-namespace VirtualRobot::xmlio
+namespace simox::io
+{
+namespace detail
 {
 using simox::model::JointType;
 using simox::model::NodeIndex;
@@ -42,14 +45,16 @@ std::string xmlEscape(const std::string& s)
     return out;
 }
 
+std::string xmlAttribute(const std::string& name, const std::string& value)
+{
+    return " " + name + "=\"" + xmlEscape(value) + "\"";
+}
+
 namespace
 {
 std::string num(double v) { return formatNumber(v); }
 
-std::string quoted(const std::string& name, const std::string& value)
-{
-    return " " + name + "=\"" + xmlEscape(value) + "\"";
-}
+std::string quoted(const std::string& name, const std::string& value) { return xmlAttribute(name, value); }
 
 std::string quotedNum(const std::string& name, double value) { return quoted(name, num(value)); }
 
@@ -217,9 +222,12 @@ void writeJoint(std::ostringstream& out, const simox::model::Node& node, double 
 }
 } // namespace
 
+} // namespace detail
+
 std::string writeRobot(const simox::model::RobotModel& model, const simox::model::RobotData& data,
                        const RobotWriteOptions& options)
 {
+    using namespace detail;
     std::ostringstream out;
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out << "<Robot" << quoted("Type", model.type()) << quoted("StandardName", model.name())
@@ -312,4 +320,4 @@ std::string writeRobot(const simox::model::RobotModel& model, const simox::model
     return out.str();
 }
 
-} // namespace VirtualRobot::xmlio
+} // namespace simox::io

@@ -1,17 +1,19 @@
-#include "robot_reader.hpp"
+#include <simox/io/robot_reader.hpp>
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include "mesh_loading.hpp"
+#include "xml_reading.hpp"
 
+#include <simox/core/exception.hpp>
 #include <simox/geometry/bounding_box.hpp>
-#include <simox/geometry/load_geometry.hpp>
 #include <simox/geometry/mass_properties.hpp>
-#include <simox/geometry/mesh_operations.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
-namespace VirtualRobot::xmlio
+namespace simox::io
+{
+namespace detail
 {
 namespace fs = std::filesystem;
 using simox::model::Joint;
@@ -20,25 +22,44 @@ using simox::model::Node;
 using simox::model::NodeKind;
 using simox::model::RobotModelBuilder;
 
-std::shared_ptr<const simox::geometry::TriMesh> MeshCache::find(const std::string& key) const
+namespace
 {
-    for (const auto& [k, mesh] : entries_)
-        if (k == key)
-            return mesh;
-    return nullptr;
-}
-
-void MeshCache::put(const std::string& key, std::shared_ptr<const simox::geometry::TriMesh> mesh)
+/// Reads one robot definition (and, recursively, the files it imports).
+class RobotReader
 {
-    entries_.emplace_back(key, std::move(mesh));
-}
+public:
+    /// `options.warnings` must be set (the entry points default it to stderr).
+    explicit RobotReader(const LoadOptions& options);
+    RobotReader(const RobotReader&) = delete;
+    RobotReader& operator=(const RobotReader&) = delete;
 
-RobotReader::RobotReader(const RobotIO::LoadOptions& options, const simox::WarningSink& warnings)
-    : options_(options), warnings_(warnings), meshes_(std::make_unique<MeshCache>())
-{
-}
+    /// Reads the <Robot> (or <Model>) element of `document`, resolving relative names from basePath.
+    std::shared_ptr<const simox::model::RobotModel> read(const simox::xml::Document& document,
+                                                         const std::string& basePath, const std::string& filename);
 
-RobotReader::~RobotReader() = default;
+private:
+    simox::model::RobotModelBuilder readBuilder(const simox::xml::Document& document, const std::string& basePath,
+                                                const std::string& filename);
+    void readNode(const Element& e, simox::model::RobotModelBuilder& builder, const PathContext& context);
+    void readJoint(const Element& e, simox::model::Node& node);
+    void readSensor(const Element& e, const std::string& nodeName, simox::model::RobotModelBuilder& builder,
+                    const PathContext& context);
+    void readChildFromRobot(const Element& e, simox::model::RobotModelBuilder::NodeEntry& parent,
+                            simox::model::RobotModelBuilder& builder, const PathContext& context);
+    void readNodeSet(const Element& e, simox::model::RobotModelBuilder& builder);
+    void readEndEffector(const Element& e, simox::model::RobotModelBuilder& builder);
+    void loadMeshes(simox::model::RobotModelBuilder& builder);
+
+    LoadOptions options_;
+    const simox::WarningSink& warnings_ = options_.warnings;
+    MeshCache meshes_;
+    std::vector<std::string> includeStack_;
+    int unnamedSetCounter_ = 0;
+    int unnamedNodeCounter_ = 0;
+};
+} // namespace
+
+RobotReader::RobotReader(const LoadOptions& options) : options_(options) {}
 
 namespace
 {
@@ -88,7 +109,7 @@ std::shared_ptr<const simox::model::RobotModel> RobotReader::read(const simox::x
                                                                   const std::string& filename)
 {
     RobotModelBuilder builder = readBuilder(document, basePath, filename);
-    if (options_.description != RobotIO::eStructure)
+    if (options_.robotDescription != RobotDescription::Structure)
         loadMeshes(builder);
     return builder.build([this](const std::string& file, int line, const std::string& message) {
         if (warnings_)
@@ -101,7 +122,7 @@ RobotModelBuilder RobotReader::readBuilder(const simox::xml::Document& document,
 {
     const Element* robot = findRobotElement(document);
     if (!robot)
-        throw VirtualRobotException(document.file(), document.documentNode().children().empty()
+        throw simox::Exception(document.file(), document.documentNode().children().empty()
                                                          ? 1
                                                          : document.root().line(),
                                     "No <Robot> tag in XML definition");
@@ -119,7 +140,7 @@ RobotModelBuilder RobotReader::readBuilder(const simox::xml::Document& document,
     RobotModelBuilder builder(type, name, root->value);
     builder.setFilename(filename);
     builder.setSource(robot->file(), robot->line());
-    const PathContext context{basePath};
+    const PathContext context{basePath, &options_.dataPaths};
     std::vector<const Element*> nodeSets, endEffectors;
     for (const auto& cp : robot->children())
     {
@@ -159,8 +180,8 @@ void RobotReader::readNode(const Element& e, RobotModelBuilder& builder, const P
         node.name = builder.type() + "_Node_" + std::to_string(unnamedNodeCounter_++);
         warn(warnings_, e, "<" + e.name() + "> without a name: calling it '" + node.name + "'");
     }
-    const bool loadVisuals = options_.description == RobotIO::eFull;
-    const bool loadCollision = options_.description != RobotIO::eStructure;
+    const bool loadVisuals = options_.robotDescription == RobotDescription::Full;
+    const bool loadCollision = options_.robotDescription != RobotDescription::Structure;
     bool haveTransform = false, haveJoint = false, haveVisualization = false, haveCollision = false,
          havePhysics = false;
     std::vector<const Element*> imports;
@@ -416,7 +437,7 @@ void RobotReader::readSensor(const Element& e, const std::string& nodeName, Robo
         else if ((s.type == SensorSpec::Type::Position || s.type == SensorSpec::Type::Camera) && c.is("visualization"))
         {
             GeometryTag tag = parseGeometryTag(c, context, true, warnings_);
-            if (options_.description == RobotIO::eFull)
+            if (options_.robotDescription == RobotDescription::Full)
                 s.visualization = std::move(tag.spec);
         }
         else
@@ -577,23 +598,23 @@ void RobotReader::readEndEffector(const Element& e, RobotModelBuilder& builder)
 
 void RobotReader::loadMeshes(RobotModelBuilder& builder)
 {
-    const simox::geometry::MeshLoaderSet& loaders = options_.meshLoaders ? *options_.meshLoaders : defaultMeshLoaders();
+    const simox::geometry::MeshLoaderSet& loaders = meshLoadersOr(options_.meshLoaders);
     for (RobotModelBuilder::NodeEntry& entry : builder.nodes())
     {
         Node& node = entry.node;
         auto onError = [&](const std::string& message) {
             const std::string text = "RobotNode <" + node.name + ">: " + message;
             if (options_.strict)
-                throw VirtualRobotException(node.sourceFile, node.sourceLine, text);
+                throw simox::Exception(node.sourceFile, node.sourceLine, text);
             if (warnings_)
                 warnings_(simox::Warning{node.sourceFile, node.sourceLine, text});
         };
-        loadGeometrySpec(node.visualization, loaders, meshes_.get(), onError, warnings_);
+        loadGeometrySpec(node.visualization, loaders, &meshes_, onError, warnings_);
         if (node.visualization.useAsCollisionModel)
             node.collision = node.visualization;
         else
-            loadGeometrySpec(node.collision, loaders, meshes_.get(), onError, warnings_);
-        if (options_.description == RobotIO::eCollisionModel)
+            loadGeometrySpec(node.collision, loaders, &meshes_, onError, warnings_);
+        if (options_.robotDescription == RobotDescription::CollisionModel)
             node.visualization = node.collision; // visuals are rebuilt from the collision models
 
         // Physics defaults that need the mesh (spec 3.10).
@@ -608,52 +629,41 @@ void RobotReader::loadMeshes(RobotModelBuilder& builder)
             p.inertia = simox::geometry::defaultInertia(static_cast<float>(p.massKg), mesh).cast<double>();
     }
     for (RobotModelBuilder::SensorEntry& s : builder.sensors())
-        loadGeometrySpec(s.sensor.visualization, loaders, meshes_.get(), [](const std::string&) {}, warnings_);
+        loadGeometrySpec(s.sensor.visualization, loaders, &meshes_, [](const std::string&) {}, warnings_);
 }
 
-void loadGeometrySpec(simox::model::GeometrySpec& spec, const simox::geometry::MeshLoaderSet& loaders,
-                      MeshCache* cache, const std::function<void(const std::string&)>& onError,
-                      const simox::WarningSink& warnings)
+} // namespace detail
+
+namespace
 {
-    if (!spec.present)
-        return;
-    if (!spec.primitives.empty())
-    {
-        spec.mesh = std::make_shared<const simox::geometry::TriMesh>(simox::geometry::tessellate(spec.primitives));
-        return;
-    }
-    if (spec.files.empty())
-        return;
-    auto merged = std::make_shared<simox::geometry::TriMesh>();
-    for (const simox::model::MeshFileRef& f : spec.files)
-    {
-        const std::string key = f.path + (f.boundingBox ? "#bbox" : "");
-        std::shared_ptr<const simox::geometry::TriMesh> mesh = cache ? cache->find(key) : nullptr;
-        if (!mesh)
-        {
-            try
-            {
-                simox::geometry::Geometry g = simox::geometry::loadGeometry(
-                    {simox::geometry::GeometryFile{f.path, f.boundingBox}}, loaders, 1.0f, warnings);
-                mesh = std::make_shared<const simox::geometry::TriMesh>(std::move(g.mesh));
-            }
-            catch (const VirtualRobotException& ex)
-            {
-                onError("cannot load mesh '" + f.path + "': " + ex.what());
-                continue;
-            }
-            if (cache)
-                cache->put(key, mesh);
-        }
-        if (spec.files.size() == 1)
-        {
-            spec.mesh = mesh;
-            return;
-        }
-        simox::geometry::append(*merged, *mesh);
-    }
-    if (!merged->empty())
-        spec.mesh = std::move(merged);
+LoadOptions withWarningSink(const LoadOptions& options)
+{
+    LoadOptions o = options;
+    if (!o.warnings)
+        o.warnings = simox::stderrWarningSink();
+    return o;
+}
+} // namespace
+
+std::shared_ptr<const model::RobotModel> loadRobotModel(const std::filesystem::path& file,
+                                                        const LoadOptions& options)
+{
+    const std::optional<std::filesystem::path> resolved = findDataFile(file.string(), options.dataPaths);
+    if (!resolved)
+        throw simox::Exception(file.string(), 0,
+                               "cannot open robot file: no such file (also searched the data paths)");
+    const simox::xml::Document document = simox::xml::Document::parseFile(resolved->string());
+    detail::RobotReader reader(withWarningSink(options));
+    return reader.read(document, resolved->parent_path().string(), resolved->string());
 }
 
-} // namespace VirtualRobot::xmlio
+std::shared_ptr<const model::RobotModel> loadRobotModelFromString(const std::string& xml,
+                                                                  const std::filesystem::path& basePath,
+                                                                  const LoadOptions& options)
+{
+    const simox::xml::Document document = simox::xml::Document::parse(xml, "<string>");
+    detail::RobotReader reader(withWarningSink(options));
+    return reader.read(document, basePath.string(), "");
+}
+
+} // namespace simox::io

@@ -1,15 +1,14 @@
-#include "object_reader.hpp"
+#include <simox/io/object_reader.hpp>
 
-#include "robot_reader.hpp"
+#include "object_element_reader.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
-
+#include <simox/core/exception.hpp>
 #include <simox/geometry/mass_properties.hpp>
 
 #include <algorithm>
 #include <filesystem>
 
-namespace VirtualRobot::xmlio
+namespace simox::io
 {
 namespace fs = std::filesystem;
 
@@ -17,6 +16,9 @@ const char* rootTagOf(ObjectKind kind)
 {
     return kind == ObjectKind::Obstacle ? "Obstacle" : "ManipulationObject";
 }
+
+namespace detail
+{
 
 const Element& exactRoot(const simox::xml::Document& document, const std::string& tag)
 {
@@ -26,7 +28,7 @@ const Element& exactRoot(const simox::xml::Document& document, const std::string
             return *e;
     // Simox looks the root up case-sensitively; say what was there so a wrong case is obvious.
     if (topLevel.empty())
-        throw VirtualRobotException(document.file(), 1,
+        throw simox::Exception(document.file(), 1,
                                     "No <" + tag + "> tag in XML definition (empty document)");
     const Element& found = *topLevel.front();
     fail(found, "No <" + tag + "> tag in XML definition: the root element is <" + found.name() +
@@ -107,7 +109,7 @@ GraspSetSpec parseGraspSet(const Element& e, const std::string& objectName,
     return set;
 }
 
-ObjectReader::ObjectReader(const ObjectReadOptions& options, MeshCache* cache)
+ObjectReader::ObjectReader(const LoadOptions& options, MeshCache* cache)
     : options_(options), cache_(cache)
 {
 }
@@ -233,19 +235,18 @@ ObjectSpec ObjectReader::readIncluded(const Element& fileElement, ObjectKind kin
         ~PopOnExit() { stack.pop_back(); }
     } pop{includeStack_};
     const simox::xml::Document document = simox::xml::Document::parseFile(path);
-    return readDocument(document, kind, PathContext{fs::path(path).parent_path().string()}, path);
+    return readDocument(document, kind, context.in(fs::path(path).parent_path().string()), path);
 }
 
 void ObjectReader::loadMeshes(ObjectSpec& object)
 {
-    const simox::geometry::MeshLoaderSet& loaders =
-        options_.meshLoaders ? *options_.meshLoaders : defaultMeshLoaders();
+    const simox::geometry::MeshLoaderSet& loaders = meshLoadersOr(options_.meshLoaders);
     auto onError = [&](const std::string& message)
     {
         const std::string text =
             std::string(rootTagOf(object.kind)) + " <" + object.name + ">: " + message;
         if (options_.strict)
-            throw VirtualRobotException(object.sourceFile, object.sourceLine, text);
+            throw simox::Exception(object.sourceFile, object.sourceLine, text);
         if (options_.warnings)
             options_.warnings(simox::Warning{object.sourceFile, object.sourceLine, text});
     };
@@ -270,4 +271,41 @@ void ObjectReader::loadMeshes(ObjectSpec& object)
             simox::geometry::defaultInertia(static_cast<float>(p.massKg), mesh).cast<double>();
 }
 
-} // namespace VirtualRobot::xmlio
+} // namespace detail
+
+namespace
+{
+ObjectSpec readObject(const simox::xml::Document& document, const std::string& basePath,
+                      const std::string& filename, ObjectKind kind, const LoadOptions& options)
+{
+    LoadOptions o = options;
+    if (!o.warnings)
+        o.warnings = simox::stderrWarningSink();
+    detail::MeshCache meshes;
+    detail::ObjectReader reader(o, &meshes);
+    ObjectSpec object =
+        reader.readDocument(document, kind, detail::PathContext{basePath, &o.dataPaths}, filename);
+    reader.loadMeshes(object);
+    return object;
+}
+} // namespace
+
+ObjectSpec loadObject(const std::filesystem::path& file, ObjectKind kind, const LoadOptions& options)
+{
+    const std::optional<fs::path> resolved = findDataFile(file.string(), options.dataPaths);
+    if (!resolved)
+        throw simox::Exception(file.string(), 0,
+                               std::string("cannot open ") + rootTagOf(kind) +
+                                   " file: no such file (also searched the data paths)");
+    const simox::xml::Document document = simox::xml::Document::parseFile(resolved->string());
+    return readObject(document, resolved->parent_path().string(), resolved->string(), kind, options);
+}
+
+ObjectSpec loadObjectFromString(const std::string& xml, const std::filesystem::path& basePath,
+                                ObjectKind kind, const LoadOptions& options)
+{
+    const simox::xml::Document document = simox::xml::Document::parse(xml, "<string>");
+    return readObject(document, basePath.string(), "", kind, options);
+}
+
+} // namespace simox::io

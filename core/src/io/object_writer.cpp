@@ -1,20 +1,20 @@
-#include "object_writer.hpp"
+#include <simox/io/object_writer.hpp>
 
-#include "robot_writer.hpp"
+#include "xml_reading.hpp"
+#include "xml_writing.hpp"
 
 #include <sstream>
 
-namespace VirtualRobot::xmlio
+namespace simox::io
 {
+using namespace detail;
 
 namespace
 {
 std::string attribute(const std::string& name, const std::string& value)
 {
-    return " " + name + "=\"" + xmlEscape(value) + "\"";
+    return xmlAttribute(name, value);
 }
-
-const std::string kIndentStep = "    ";
 } // namespace
 
 std::string writeGraspSet(const GraspSetSpec& set, const std::string& indent)
@@ -61,4 +61,9 @@ std::string writeObject(const ObjectSpec& object, const std::string& indent)
     return out.str();
 }
 
-} // namespace VirtualRobot::xmlio
+std::string writeObjectDocument(const ObjectSpec& object)
+{
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + writeObject(object, "");
+}
+
+} // namespace simox::io

@@ -1,25 +1,25 @@
 #include "xml_reading.hpp"
 
-#include <VirtualRobot/RuntimeEnvironment.h>
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
+#include <simox/io/load_options.hpp>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 
-namespace VirtualRobot::xmlio
+namespace simox::io::detail
 {
 namespace fs = std::filesystem;
 
 void fail(const Element& e, const std::string& message)
 {
-    throw VirtualRobotException(e.file(), e.line(), message);
+    throw simox::Exception(e.file(), e.line(), message);
 }
 
 void fail(const Element& e, const Attribute& a, const std::string& message)
 {
-    throw VirtualRobotException(e.file(), a.line > 0 ? a.line : e.line(), message);
+    throw simox::Exception(e.file(), a.line > 0 ? a.line : e.line(), message);
 }
 
 void warn(const simox::WarningSink& sink, const Element& e, const std::string& message)
@@ -452,12 +452,13 @@ std::string resolveFileElement(const Element& file, const PathContext& context, 
     const std::string relative = joinPath(context.basePath, name);
     if (isRegularFile(relative))
         return relative;
-    std::string viaDataPath = name;
-    if (RuntimeEnvironment::getDataFileAbsolute(viaDataPath))
-        return viaDataPath;
-    std::string relativeViaDataPath = relative;
-    if (RuntimeEnvironment::getDataFileAbsolute(relativeViaDataPath))
-        return relativeViaDataPath;
+    if (context.dataPaths)
+    {
+        if (const auto viaDataPath = findDataFile(name, *context.dataPaths))
+            return viaDataPath->string();
+        if (const auto relativeViaDataPath = findDataFile(relative, *context.dataPaths))
+            return relativeViaDataPath->string();
+    }
     warn(warnings, file, "Could not determine valid filename for '" + name + "'");
     return name;
 }
@@ -535,7 +536,7 @@ GeometryTag parseGeometryTag(const Element& e, const PathContext& context, bool 
             {
                 simox::geometry::validate(shapes.back());
             }
-            catch (const VirtualRobotException& ex)
+            catch (const simox::Exception& ex)
             {
                 fail(p, "<" + p.name() + ">: " + ex.message());
             }
@@ -582,4 +583,4 @@ std::string formatNumber(double value)
     return std::string(buffer, result.ptr);
 }
 
-} // namespace VirtualRobot::xmlio
+} // namespace simox::io::detail

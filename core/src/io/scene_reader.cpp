@@ -1,13 +1,14 @@
-#include "scene_reader.hpp"
+#include <simox/io/scene_reader.hpp>
 
-#include "robot_reader.hpp"
+#include "object_element_reader.hpp"
 
-#include <VirtualRobot/VirtualRobotException.h>
+#include <simox/core/exception.hpp>
+#include <simox/io/robot_reader.hpp>
 
 #include <algorithm>
 #include <filesystem>
 
-namespace VirtualRobot::xmlio
+namespace simox::io
 {
 namespace fs = std::filesystem;
 using simox::model::NodeIndex;
@@ -16,15 +17,15 @@ using simox::model::RobotModel;
 
 namespace
 {
+using namespace detail;
 
 /// Reads the scene's elements; the cross references are resolved once everything is read.
 class SceneReader
 {
   public:
-    SceneReader(const SceneReadOptions& options, const PathContext& context)
-        : options_(options), context_(context),
-          objects_(ObjectReadOptions{options.strict, options.warnings, options.meshLoaders},
-                   &meshes_)
+    /// `options.warnings` must be set; `basePath` is where relative names resolve from.
+    SceneReader(const LoadOptions& options, const std::string& basePath)
+        : options_(options), context_{basePath, &options_.dataPaths}, objects_(options_, &meshes_)
     {
     }
 
@@ -130,8 +131,11 @@ class SceneReader
         if (pose)
             robot.globalPose = parseWrappedTransform(*pose, options_.warnings);
         for (const Element* s : nodeSets)
-            robot.model =
-                simox::model::withNodeSet(*robot.model, readNodeSet(*s, *robot.model, where));
+        {
+            NodeSetSpec set = readNodeSet(*s, *robot.model, where);
+            robot.sceneNodeSets.push_back(set.name);
+            robot.model = simox::model::withNodeSet(*robot.model, std::move(set));
+        }
         return robot;
     }
 
@@ -143,16 +147,11 @@ class SceneReader
             fail(file, "Invalid robot file in " + where + ": '" + file.text() +
                            "' not found (as given, below '" + context_.basePath +
                            "' or below a data path)");
-        RobotIO::LoadOptions robotOptions;
-        robotOptions.description = options_.robotDescription;
-        robotOptions.strict = options_.strict;
-        robotOptions.warnings = options_.warnings;
-        robotOptions.meshLoaders = options_.meshLoaders;
         try
         {
-            return RobotIO::loadRobotModel(path, robotOptions);
+            return io::loadRobotModel(path, options_);
         }
-        catch (const VirtualRobotException& ex)
+        catch (const simox::Exception& ex)
         {
             fail(file, "Invalid robot file '" + file.text() + "' in " + where + ": " + ex.what());
         }
@@ -310,6 +309,7 @@ class SceneReader
             fail(e, *robotType,
                  where + ": no robot of type '" + robotType->value + "' in the scene");
         trajectory.robot = static_cast<std::size_t>(robot - scene_.robots.begin());
+        trajectory.robotType = robotType->value;
         const NodeSetSpec* set = robot->model->findNodeSet(nodeSet->value);
         if (!set)
             fail(e, *nodeSet,
@@ -317,6 +317,7 @@ class SceneReader
                      ">");
         trajectory.nodeSet = set->name;
         const std::size_t size = set->nodes.size();
+        trajectory.dimension = size;
         if (dim)
         {
             const double written = parseNumber(e, *dim);
@@ -352,7 +353,7 @@ class SceneReader
         return trajectory;
     }
 
-    SceneReadOptions options_;
+    LoadOptions options_;
     PathContext context_;
     MeshCache meshes_;
     ObjectReader objects_;
@@ -360,13 +361,32 @@ class SceneReader
     int unnamedSetCounter_ = 0;
 };
 
-} // namespace
-
-SceneSpec readScene(const simox::xml::Document& document, const PathContext& context,
-                    const SceneReadOptions& options)
+SceneSpec readScene(const simox::xml::Document& document, const std::string& basePath,
+                    const LoadOptions& options)
 {
-    SceneReader reader(options, context);
+    LoadOptions o = options;
+    if (!o.warnings)
+        o.warnings = simox::stderrWarningSink();
+    SceneReader reader(o, basePath);
     return reader.read(document);
 }
+} // namespace
 
-} // namespace VirtualRobot::xmlio
+SceneSpec loadScene(const std::filesystem::path& file, const LoadOptions& options)
+{
+    const std::optional<fs::path> resolved = findDataFile(file.string(), options.dataPaths);
+    if (!resolved)
+        throw simox::Exception(file.string(), 0,
+                               "cannot open scene file: no such file (also searched the data paths)");
+    const simox::xml::Document document = simox::xml::Document::parseFile(resolved->string());
+    return readScene(document, resolved->parent_path().string(), options);
+}
+
+SceneSpec loadSceneFromString(const std::string& xml, const std::filesystem::path& basePath,
+                              const LoadOptions& options)
+{
+    const simox::xml::Document document = simox::xml::Document::parse(xml, "<string>");
+    return readScene(document, basePath.string(), options);
+}
+
+} // namespace simox::io

@@ -1,7 +1,7 @@
 #pragma once
 // Shared pieces of the Simox XML readers (robots, objects, scenes): attribute and number
 // parsing with FILE:LINE messages, units, transforms, configurations, physics, geometry tags
-// and <File> path resolution. Internal to the library.
+// and <File> path resolution. Internal to simox::io.
 
 #include <simox/core/diagnostics.hpp>
 #include <simox/geometry/primitives.hpp>
@@ -11,17 +11,19 @@
 #include <simox/model/physics.hpp>
 #include <simox/xml/xml_document.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
-namespace VirtualRobot::xmlio
+namespace simox::io::detail
 {
 
 using simox::xml::Attribute;
 using simox::xml::Element;
 
-/// Throws VirtualRobotException at the element's file and line.
+/// Throws simox::Exception at the element's file and line.
 [[noreturn]] void fail(const Element& e, const std::string& message);
 [[noreturn]] void fail(const Element& e, const Attribute& a, const std::string& message);
 void warn(const simox::WarningSink& sink, const Element& e, const std::string& message);
@@ -87,6 +89,11 @@ simox::model::Physics parsePhysics(const Element& e, const simox::WarningSink& w
 struct PathContext
 {
     std::string basePath; ///< directory of the file being read
+    /// The load's data paths (LoadOptions::dataPaths, which outlive the read); null: none.
+    const std::vector<std::filesystem::path>* dataPaths = nullptr;
+
+    /// The context of a file in `directory` read within this load.
+    PathContext in(std::string directory) const { return PathContext{std::move(directory), dataPaths}; }
 };
 
 /// The path a <File> element names, resolved as spec 2.2 describes.
@@ -115,4 +122,4 @@ NodeSetTag parseNodeSetTag(const Element& e);
 /// Writes `value` with enough digits to survive a round trip.
 std::string formatNumber(double value);
 
-} // namespace VirtualRobot::xmlio
+} // namespace simox::io::detail
