@@ -11,7 +11,7 @@ packages=(
   libfcl-dev libccd-dev libbullet-dev
   libassimp-dev libcoin-dev libsoqt520-dev
   libopenscenegraph-dev qtbase5-dev
-  libqhull-dev liborocos-kdl-dev zlib1g-dev
+  libqhull-dev liborocos-kdl-dev zlib1g-dev libompl-dev
   xvfb xauth libgl1-mesa-dri libosmesa6-dev libegl-dev libegl-mesa0
 )
 
