@@ -64,7 +64,8 @@ std::optional<std::size_t> firstInvalidSegment(const SpaceInformation& si, const
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
     {
         const double length = si.space().distance(path[i], path[i + 1]);
-        const long steps = std::max(1L, static_cast<long>(std::ceil(length / step)));
+        // The same pieces as densifyPath(path, step): its states are the ones checked here.
+        const long steps = std::max(1L, static_cast<long>(std::ceil(length / step - 1e-9)));
         for (long k = i == 0 ? 0 : 1; k <= steps; ++k)
         {
             si.space().interpolate(path[i], path[i + 1],

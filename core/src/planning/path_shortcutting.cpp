@@ -33,6 +33,15 @@ std::pair<std::size_t, State> locate(const StateSpace& space, const Path& path,
     return {segment, space.interpolate(path[segment], path[segment + 1], std::clamp(t, 0.0, 1.0))};
 }
 
+/// A replacement motion must pass what the planners' paths passed: the motion validator, then the
+/// final re-check's states, so that post-processing never returns a path the re-check refuses.
+bool motionAccepted(const SpaceInformation& si, const State& from, const State& to,
+                    CheckCounter* counter)
+{
+    return si.checkMotion(from, to, counter) &&
+           !firstInvalidSegment(si, {from, to}, si.recheckResolution(), counter);
+}
+
 } // namespace
 
 Path prunePath(const SpaceInformation& si, const Path& path, CheckCounter* counter)
@@ -45,7 +54,7 @@ Path prunePath(const SpaceInformation& si, const Path& path, CheckCounter* count
     {
         // The farthest state visible from `from`; the next state always is (it is the path).
         std::size_t to = path.size() - 1;
-        while (to > from + 1 && !si.checkMotion(path[from], path[to], counter))
+        while (to > from + 1 && !motionAccepted(si, path[from], path[to], counter))
             --to;
         pruned.push_back(path[to]);
         from = to;
@@ -80,7 +89,7 @@ Path shortcutPath(const SpaceInformation& si, const Path& path, const ShortcutOp
         const double straight = space.distance(a, b);
         if (straight >= (s2 - s1) - 1e-9)
             continue;
-        if (!si.checkMotion(a, b, &counter))
+        if (!motionAccepted(si, a, b, &counter))
             continue;
         Path shortened(current.begin(), current.begin() + static_cast<long>(first) + 1);
         if (space.distance(shortened.back(), a) > 0.0)
@@ -129,7 +138,7 @@ Path shortenSolutionRandom(const SpaceInformation& si, const Path& path, int loo
             replaced += space.distance(current[i], current[i + 1]);
         if (!(space.distance(current[start], current[end]) < 0.99 * replaced))
             continue;
-        if (!si.checkMotion(current[start], current[end], &counter))
+        if (!motionAccepted(si, current[start], current[end], &counter))
             continue;
         const Path straight = densifyPath(space, {current[start], current[end]}, samplingSize);
         Path shortened(current.begin(), current.begin() + static_cast<long>(start));

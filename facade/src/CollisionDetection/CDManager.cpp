@@ -1,10 +1,13 @@
 #include <VirtualRobot/CollisionDetection/CDManager.h>
 #include <VirtualRobot/CollisionDetection/CollisionChecker.h>
+#include <VirtualRobot/CollisionDetection/SceneCollisionWorld.h>
+#include <VirtualRobot/Robot.h>
 #include <VirtualRobot/Nodes/RobotNode.h>
 #include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/SceneObject.h>
 #include <VirtualRobot/SceneObjectSet.h>
 #include <VirtualRobot/VirtualRobotException.h>
+#include <algorithm>
 #include <limits>
 #include <simox/plugin/config.hpp>
 
@@ -134,6 +137,57 @@ bool CDManager::isInCollision()
 float CDManager::getDistance(Eigen::Vector3f& p1, Eigen::Vector3f& p2)
 {
     return checker_->calculateDistance(modelLists(), p1, p2);
+}
+
+CDManager::PlanningWorld CDManager::planningWorld(const Robot& robot) const
+{
+    auto isRobotLink = [&](const SceneObjectPtr& object) -> const RobotNode*
+    {
+        const auto* node = dynamic_cast<const RobotNode*>(object.get());
+        return node && node->getRobot().get() == &robot ? node : nullptr;
+    };
+    std::vector<SceneObjectPtr> obstacles;
+    auto collect = [&](const Group& group)
+    {
+        for (const SceneObjectPtr& object : group)
+            if (object && !isRobotLink(object) &&
+                std::find(obstacles.begin(), obstacles.end(), object) == obstacles.end())
+                obstacles.push_back(object);
+    };
+    const std::vector<GroupPair> pairs = allPairs();
+    for (const GroupPair& pair : pairs)
+    {
+        collect(pair.a);
+        collect(pair.b);
+    }
+    PlanningWorld result;
+    result.world = buildCollisionWorld(robot, checker_->getBackend(), obstacles);
+    const simox::collision::CollisionWorld& world = *result.world;
+    auto bodiesOf = [&](const Group& group)
+    {
+        std::vector<simox::collision::BodyIndex> bodies;
+        for (const SceneObjectPtr& object : group)
+        {
+            if (const RobotNode* node = isRobotLink(object))
+            {
+                const long body = world.linkBody(node->getIndex());
+                if (body >= 0)
+                    bodies.push_back(static_cast<simox::collision::BodyIndex>(body));
+            }
+            else if (object && object->getCollisionModel())
+                bodies.push_back(world.findBody(object->getName()));
+        }
+        return simox::collision::BodyGroup(world.numberOfBodies(), std::move(bodies));
+    };
+    std::vector<simox::collision::BodyPair> checked;
+    for (const GroupPair& pair : pairs)
+    {
+        const simox::collision::PairSet between =
+            world.pairsBetween(bodiesOf(pair.a), bodiesOf(pair.b));
+        checked.insert(checked.end(), between.pairs().begin(), between.pairs().end());
+    }
+    result.pairs = simox::collision::PairSet(world.numberOfBodies(), std::move(checked));
+    return result;
 }
 
 float CDManager::getDistance()

@@ -25,7 +25,8 @@ SIMOX_CORE_EXPORT Path densifyPath(const StateSpace& space, const Path& path, do
 SIMOX_CORE_EXPORT State pathStateAt(const StateSpace& space, const Path& path, double t);
 
 /// The first segment (index of its first state) on which a state checked every `step` is
-/// invalid; nothing when the whole path is valid. States are checked with si.isValid.
+/// invalid; nothing when the whole path is valid. The states checked are those of
+/// densifyPath(path, step), with si.isValid.
 SIMOX_CORE_EXPORT std::optional<std::size_t> firstInvalidSegment(const SpaceInformation& si,
                                                                  const Path& path, double step,
                                                                  CheckCounter* counter = nullptr);

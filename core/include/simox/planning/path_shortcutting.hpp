@@ -29,7 +29,8 @@ struct ShortcutStatistics
 };
 
 /// Shortcuts between two random points anywhere on the path (not only its states), each
-/// accepted when the straight motion is valid (the space information's motion validator) and
+/// accepted when the straight motion passes the motion validator and the final re-check (so the
+/// result passes what the planners' paths passed) and
 /// shorter in the space's metric; pruning before and after. The ends stay; the result is never
 /// longer. Deterministic for a seed.
 SIMOX_CORE_EXPORT Path shortcutPath(const SpaceInformation& si, const Path& path,

@@ -122,7 +122,7 @@ class SIMOX_CORE_EXPORT Planner : public plugin::Parameterized<Planner>
     /// coarser check while clipping an obstacle's corner.
     std::optional<std::size_t> firstFailingSegment(const std::vector<State>& path);
     /// The final re-check's step.
-    double recheckResolution() const { return si_->resolution() / 4.0; }
+    double recheckResolution() const { return si_->recheckResolution(); }
 
   private:
     PlannerResult checkedSolve(const ProblemDefinition& problem,

@@ -43,6 +43,9 @@ class SIMOX_CORE_EXPORT SpaceInformation
         return constraints_;
     }
     double resolution() const { return motion_->resolution(); }
+    /// The step of the final re-check of every returned path (planners and post-processing):
+    /// a quarter of the motion validator's resolution.
+    double recheckResolution() const { return motion_->resolution() / 4.0; }
 
     /// In bounds, valid by the checker and satisfying every constraint.
     bool isValid(const State& state, CheckCounter* counter = nullptr) const;

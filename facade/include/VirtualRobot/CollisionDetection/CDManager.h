@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <VirtualRobot/VirtualRobot.h>
 #include <VirtualRobot/export.h>
+#include <simox/collision/collision_world.hpp>
 #include <vector>
 
 namespace VirtualRobot
@@ -41,6 +42,17 @@ class SIMOX_FACADE_EXPORT CDManager
     float getDistance(Eigen::Vector3f& p1, Eigen::Vector3f& p2);
 
     CollisionCheckerPtr getCollisionChecker() const { return checker_; }
+
+    /// This setup as the engine's collision world, for planners (Saba's CSpace): `robot`'s links
+    /// move (queried with a RobotData of its model, so that threads check at once), every other
+    /// registered object is fixed at its current pose, and `pairs` are the pairs this manager
+    /// checks, less those the world allows (adjacent links, IgnoreCollision).
+    struct PlanningWorld
+    {
+        simox::collision::CollisionWorldPtr world;
+        simox::collision::PairSet pairs;
+    };
+    PlanningWorld planningWorld(const Robot& robot) const;
     /// Whether any pair or set is registered.
     bool hasCollisionModels() const { return !sets_.empty() || !pairs_.empty(); }
 
