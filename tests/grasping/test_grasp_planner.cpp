@@ -85,7 +85,7 @@ TEST_F(PlanOnABox, PlannedGraspsAreValidAndStayForceClosureWhenReplayed)
         // Replay: the open hand with its TCP at objectPose * T^-1, closed again.
         model::RobotData data = robot->data();
         p.approach().openHand(data);
-        p.approach().placeNode(data, p.approach().tcp(), g.tcpPose(hand->target(0).pose));
+        p.approach().placeNode(data, hand->endEffector().tcp, g.tcpPose(hand->target(0).pose));
         collision::WorldScratch scratch;
         EXPECT_FALSE(p.approach().touchesObject(data, scratch));
         const Eigen::Vector3d towards =
@@ -146,4 +146,22 @@ TEST_F(PlanOnABox, LimitsAndBadRequests)
                                      std::make_shared<const collision::PqpBackend>(),
                                      {{"empty", std::make_shared<const geometry::TriMesh>(), Pose::Identity()}}),
                  simox::Exception);
+}
+
+TEST_F(PlanOnABox, PlacingTheHandAgainAndAgainKeepsItsPoseRigid)
+{
+    // Backing off places the hand up to 1000 times in a row; each placement starts from the
+    // last one, so rounding must not accumulate (it once grew into a NaN base pose).
+    const grasping::SurfaceNormalApproach approach(hand);
+    model::RobotData data = robot->data();
+    Pose target = math::translation(Eigen::Vector3d(100, 20, 30)) *
+                  Pose(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+    for (int i = 0; i < 5000; ++i)
+    {
+        target.translation().z() += 1.0;
+        approach.placeNode(data, approach.gcp(), target);
+    }
+    const Eigen::Matrix3d r = data.basePose.linear();
+    EXPECT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_TRUE(data.globalPose(approach.gcp()).isApprox(target, 1e-9));
 }

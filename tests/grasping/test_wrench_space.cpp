@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <simox/geometry/primitives.hpp>
+#include <simox/grasping/outward_normals.hpp>
 #include <simox/grasping/wrench_space.hpp>
 #include <simox/grasping/wrench_space_measures.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
@@ -313,4 +314,37 @@ TEST(GraspQualityPlugins, EveryMeasureIsBuiltInAndTheDefaultIsWrenchSpace)
     EXPECT_THROW(measure.setParam("mu", -1.0), simox::Exception);
     EXPECT_THROW(measure.setParam("cone_samples", 0), simox::Exception);
     EXPECT_EQ(measure.params().size(), 5u);
+}
+
+TEST(OutwardFaceNormals, FacesWoundTheWrongWayAreTurnedOut)
+{
+    // A 100 x 60 x 40 box with every other triangle's winding reversed (as ArmarIII's rice box
+    // winds opposite faces alike), and the whole box inside out.
+    simox::geometry::TriMesh box = *boxMesh(100, 60, 40);
+    for (std::size_t f = 0; f < box.triangles.size(); f += 2)
+        std::swap(box.triangles[f][1], box.triangles[f][2]);
+    for (int inverted = 0; inverted < 2; ++inverted)
+    {
+        if (inverted)
+            for (auto& t : box.triangles)
+                std::swap(t[1], t[2]);
+        const std::vector<Eigen::Vector3d> normals = outwardFaceNormals(box);
+        ASSERT_EQ(normals.size(), 12u);
+        for (std::size_t f = 0; f < normals.size(); ++f)
+        {
+            const auto& t = box.triangles[f];
+            const Eigen::Vector3d centroid =
+                (box.vertices[t[0]] + box.vertices[t[1]] + box.vertices[t[2]]).cast<double>() / 3.0;
+            EXPECT_NEAR(normals[f].norm(), 1.0, 1e-12);
+            // The face normal of a box centred at the origin points along its centroid's
+            // largest relative coordinate.
+            const Eigen::Vector3d relative = centroid.cwiseQuotient(Eigen::Vector3d(50, 30, 20));
+            Eigen::Index axis = 0;
+            relative.cwiseAbs().maxCoeff(&axis);
+            EXPECT_NEAR(normals[f][axis], relative[axis] > 0 ? 1.0 : -1.0, 1e-9) << "face " << f;
+        }
+    }
+    // The object wrench space of the mis-wound box holds the origin.
+    const GraspObject object(std::make_shared<const simox::geometry::TriMesh>(box));
+    EXPECT_GT(WrenchSpaceQuality().objectWrenchSpace(object)->hull.epsilon(), 0.01);
 }

@@ -80,7 +80,8 @@ GraspCandidate GraspPlanner::rateClosed(model::RobotData& data, const Eigen::Vec
     grasp.endEffector = hand.endEffector().name;
     grasp.preshape = approach_.settings().preshape;
     grasp.creationMethod = settings_.creationMethod;
-    grasp.objectInTcp = data.globalPose(approach_.tcp()).inverse(Eigen::Isometry) * objectPose;
+    // Relative to the end effector's TCP, as Simox stores grasps (not the preshape's TCP).
+    grasp.objectInTcp = data.globalPose(hand.endEffector().tcp).inverse(Eigen::Isometry) * objectPose;
     for (const model::ActorSpec& actor : hand.endEffector().actors)
         for (const model::ActorNodeSpec& n : actor.nodes)
             if (hand.model().node(n.node).joint.isMovable())
@@ -172,7 +173,8 @@ GraspPlanResult GraspPlanner::plan(const GraspPlanRequest& request, const model:
     GraspPlanResult result;
     std::mutex mutex;
     std::map<std::size_t, Grasp> valid; // by attempt: the first ones are the result
-    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> next{request.firstAttempt};
+    std::atomic<std::size_t> lastMade{request.firstAttempt};
     std::atomic<bool> stop{request.grasps == 0};
     auto worker = [&]
     {
@@ -181,13 +183,14 @@ GraspPlanResult GraspPlanner::plan(const GraspPlanRequest& request, const model:
         while (!stop.load())
         {
             const std::size_t attempt = next.fetch_add(1);
-            if (attempt >= maxAttempts)
+            if (attempt >= request.firstAttempt + maxAttempts)
                 break;
             // Every attempt starts from `start`: its result must not depend on which attempt
             // this thread made before (a preshape need not set every hand joint).
             data = start;
             GraspCandidate candidate = evaluate(request.seed, attempt, data, scratch);
             std::lock_guard<std::mutex> lock(mutex);
+            lastMade = std::max(lastMade.load(), attempt + 1);
             GraspPlannerStatistics& s = result.stats;
             ++s.generated;
             s.evaluationMs += candidate.evaluationMs;
@@ -233,11 +236,15 @@ GraspPlanResult GraspPlanner::plan(const GraspPlanRequest& request, const model:
     worker();
     for (std::thread& t : pool)
         t.join();
+    result.nextAttempt = lastMade;
     for (auto& [attempt, grasp] : valid)
     {
         if (result.grasps.size() == request.grasps)
             break;
         result.grasps.push_back(std::move(grasp));
+        // Satisfied: go on after the last grasp kept, whichever attempts other threads made.
+        if (result.grasps.size() == request.grasps)
+            result.nextAttempt = attempt + 1;
     }
     result.stats.wallMs = msSince(began);
     return result;

@@ -1,7 +1,10 @@
 #include <simox/core/exception.hpp>
 #include <simox/grasping/close_actors.hpp>
+#include <simox/grasping/outward_normals.hpp>
 #include <simox/grasping/surface_normal_approach.hpp>
 #include <simox/model/kinematics.hpp>
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -56,6 +59,7 @@ SurfaceNormalApproach::SurfaceNormalApproach(HandWorldPtr hand, SurfaceNormalApp
     }
     // Face areas for the area-weighted choice.
     const geometry::TriMesh& mesh = *hand_->target(0).mesh;
+    faceNormals_ = outwardFaceNormals(mesh);
     double total = 0.0;
     for (const geometry::TriMesh::Triangle& t : mesh.triangles)
     {
@@ -78,9 +82,13 @@ void SurfaceNormalApproach::openHand(model::RobotData& data) const
 void SurfaceNormalApproach::placeNode(model::RobotData& data, model::NodeIndex node,
                                       const Pose& pose) const
 {
-    // node = base * rest, so the base that puts node at pose is pose * rest^-1.
+    // node = base * rest, so the base that puts node at pose is pose * rest^-1. The rotation is
+    // made orthonormal again: placing a hand 1000 times in a row (backing off) compounds the
+    // rounding of every product, and the rigid inverses here would amplify it without bound.
     const Pose rest = data.basePose.inverse(Eigen::Isometry) * data.globalPose(node);
-    model::setBasePose(hand_->model(), data, pose * rest.inverse(Eigen::Isometry));
+    Pose base = pose * rest.inverse(Eigen::Isometry);
+    base.linear() = Eigen::Quaterniond(base.linear()).normalized().toRotationMatrix();
+    model::setBasePose(hand_->model(), data, base);
 }
 
 bool SurfaceNormalApproach::touchesObject(const model::RobotData& data,
@@ -146,13 +154,13 @@ Approach SurfaceNormalApproach::sample(model::RobotData& data, std::mt19937_64& 
     // A uniform point of the triangle.
     const double r1 = std::sqrt(unit(random)), r2 = unit(random);
     const Eigen::Vector3d local = (1.0 - r1) * a + r1 * (1.0 - r2) * b + r1 * r2 * c;
-    Eigen::Vector3d localNormal = (b - a).cross(c - a);
+    const Eigen::Vector3d& localNormal = faceNormals_[face];
     const double angle = 2.0 * M_PI * unit(random);
     const double retreat = settings_.maxRetreatDistance > 0.0 ? unit(random) * settings_.maxRetreatDistance : 0.0;
-    if (!(localNormal.norm() > 0.0))
+    if (localNormal.isZero())
         return {}; // a degenerate face: no normal to approach along
-    Approach approach = approachAt(data, object.pose * local,
-                                   object.pose.linear() * localNormal.normalized(), angle, scratch);
+    Approach approach = approachAt(data, object.pose * local, object.pose.linear() * localNormal,
+                                   angle, scratch);
     if (approach.found && retreat > 0.0)
     {
         Pose further = approach.gcpPose;

@@ -1,3 +1,4 @@
+#include <simox/grasping/outward_normals.hpp>
 #include <simox/grasping/wrench_space.hpp>
 
 extern "C"
@@ -203,20 +204,17 @@ std::vector<GraspContact> surfaceContacts(const geometry::TriMesh& mesh, std::si
         faces.resize(maxFaces);
         std::sort(faces.begin(), faces.end());
     }
+    const std::vector<Eigen::Vector3d> normals = outwardFaceNormals(mesh);
     std::vector<GraspContact> contacts;
     contacts.reserve(faces.size());
     for (std::size_t f : faces)
     {
-        const geometry::TriMesh::Triangle& t = mesh.triangles[f];
-        const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>();
-        const Eigen::Vector3d b = mesh.vertices[t[1]].cast<double>();
-        const Eigen::Vector3d c = mesh.vertices[t[2]].cast<double>();
-        const Eigen::Vector3d normal = (b - a).cross(c - a);
-        if (!(normal.norm() > 0.0))
+        if (normals[f].isZero())
             continue;
+        const geometry::TriMesh::Triangle& t = mesh.triangles[f];
         GraspContact contact;
-        contact.position = (a + b + c) / 3.0;
-        contact.normal = normal.normalized();
+        contact.position = (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]).cast<double>() / 3.0;
+        contact.normal = normals[f];
         contacts.push_back(contact);
     }
     return contacts;

@@ -71,6 +71,9 @@ struct GraspPlanRequest
     /// Attempts before giving up; 0: 1000 per wanted grasp.
     std::size_t maxAttempts = 0;
     std::uint64_t seed = 0;
+    /// The first attempt's index: a later plan() with the same seed can go on where an earlier
+    /// one stopped instead of repeating its attempts.
+    std::size_t firstAttempt = 0;
     /// Threads evaluating candidates; 0: one per core.
     unsigned threads = 1;
     /// Called after each attempt (from the thread that made it, serialised) with the
@@ -100,6 +103,8 @@ struct GraspPlanResult
 {
     /// The first `grasps` valid candidates in attempt order (fewer on timeout or attempt limit).
     std::vector<Grasp> grasps;
+    /// One past the last attempt made (the next plan's firstAttempt).
+    std::size_t nextAttempt = 0;
     GraspPlannerStatistics stats;
 };
 

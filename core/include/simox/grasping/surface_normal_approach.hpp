@@ -40,7 +40,7 @@ struct Approach
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
 };
 
-/// Approaches target 0 of the hand world (the object). The hand is moved by its data's base
+/// Approaches target 0 of the hand world (the object), along its outward face normals. The hand is moved by its data's base
 /// pose, so the world's robot may be a standalone hand or a whole robot.
 class SIMOX_CORE_EXPORT SurfaceNormalApproach
 {
@@ -83,6 +83,7 @@ class SIMOX_CORE_EXPORT SurfaceNormalApproach
     std::vector<model::NodeIndex> preshapeNodes_;
     Eigen::VectorXd preshapeValues_;
     std::vector<double> faceAreaCumulative_;
+    std::vector<Eigen::Vector3d> faceNormals_; ///< outwardFaceNormals of the object
 };
 
 } // namespace simox::grasping

@@ -83,7 +83,8 @@ struct WrenchHull
 /// valid = false and the reason.
 SIMOX_CORE_EXPORT WrenchHull wrenchHull(const std::vector<Wrench>& points);
 
-/// The surface contacts of the object wrench space: the centroid and outward normal of up to
+/// The surface contacts of the object wrench space: the centroid and outward normal
+/// (outwardFaceNormals) of up to
 /// `maxFaces` distinct faces of `mesh` (all when it has fewer; otherwise chosen at random with
 /// `seed`), force 1. Degenerate faces (no area) are skipped.
 SIMOX_CORE_EXPORT std::vector<GraspContact> surfaceContacts(const geometry::TriMesh& mesh,
