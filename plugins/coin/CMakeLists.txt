@@ -69,6 +69,7 @@ simox_add_plugin(NAME coin KIND visualization TARGET simox-visualization-coin
     src/coin_scene_graph.cpp
     src/coin_offscreen.cpp
     src/coin_visualization.cpp
+    src/coin_rrt_workspace_visualization.cpp
     src/visualization_plugin.cpp
   LIBS Simox::VirtualRobot simox-coin-runtime Coin::Coin OpenGL::EGL OpenGL::GL)
 generate_export_header(simox-visualization-coin BASE_NAME SIMOX_COIN_VISUALIZATION

@@ -27,7 +27,7 @@ endif()
 
 simox_add_plugin(NAME osg KIND visualization TARGET simox-visualization-osg
   SOURCES src/osg_scene_graph.cpp src/osg_visualization.cpp src/offscreen_context.cpp src/osg_backend.cpp
-          src/plugin.cpp
+          src/osg_rrt_workspace_visualization.cpp src/plugin.cpp
   LIBS Simox::VirtualRobot ${OPENSCENEGRAPH_LIBRARIES} ${osg_egl_libs})
 target_compile_definitions(simox-visualization-osg PRIVATE ${osg_egl_definition})
 include(GenerateExportHeader)

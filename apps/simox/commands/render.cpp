@@ -9,14 +9,18 @@
 #include <VirtualRobot/Obstacle.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/Nodes/RobotNode.h>
+#include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/Scene.h>
+#include <VirtualRobot/Trajectory.h>
 #include <VirtualRobot/XML/ObjectIO.h>
 #include <VirtualRobot/XML/RobotIO.h>
 #include <VirtualRobot/XML/SceneIO.h>
 
+#include <simox/model/kinematics.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/visualization/camera.hpp>
 #include <simox/visualization/image.hpp>
+#include <simox/visualization/planning_drawing.hpp>
 #include <VirtualRobot/Visualization/SceneDrawing.h>
 #include <simox/visualization/visualization_backend.hpp>
 
@@ -33,6 +37,7 @@ namespace
 constexpr const char* kHelp = R"(usage: simox render FILE -o OUT.png [--set NODE=VALUE ...] [--mode full|collision|colldata]
                     [--backend osg|coin] [--camera EX EY EZ CX CY CZ] [--width W] [--height H]
                     [--frames] [--data-path DIR] [--config FILE]
+                    [--trajectory NAME [--ghosts N] [--tcp NODE]]
 
 Draws a robot, object, obstacle or scene file offscreen (no window, no X server needed with the
 osg backend) and writes a PNG (atomically). --set gives joint values (radians or mm; for a scene,
@@ -41,7 +46,84 @@ of the first robot that has the node). --mode: full (visual meshes, default), co
 mm, z up; default: the camera that frames everything from the front right. --width/--height:
 pixels (default 800 x 600). --frames: a frame at every robot node. --backend: a visualization
 plugin (default: the config's [visualization] backend, else osg).
+--trajectory: a scene's <Trajectory> NAME: the TCP's trace along it (a blue line through the
+points, with a sphere at each) and its robot as N translucent ghosts evenly spaced along it (first
+and last point included, the last one green; --ghosts, default 3; 0: the robot solid at the first
+point). --tcp: the traced node (default: the node set's TCP, else its last node).
 )";
+
+/// --ghosts: a count in [0, 100].
+std::size_t parseGhostCount(const std::string& text)
+{
+    std::size_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value > 100)
+        throw UsageError("render: --ghosts: '" + text + "' is not a count of ghosts (0..100)");
+    return value;
+}
+
+/// The trajectory's TCP trace and ghosts (or its robot at the first point), plus the rest of the
+/// scene as addScene draws it.
+void addSceneWithTrajectory(visualization::DrawList& content, const VirtualRobot::Scene& scene,
+                            const std::string& name, std::size_t ghosts, const std::string& tcpName,
+                            const visualization::DrawOptions& drawOptions)
+{
+    const VirtualRobot::TrajectoryPtr trajectory = scene.getTrajectory(name);
+    if (!trajectory)
+    {
+        std::string names;
+        for (const VirtualRobot::TrajectoryPtr& t : scene.getTrajectories())
+            names += (names.empty() ? "" : ", ") + t->getName();
+        throw UsageError("render: the scene has no trajectory '" + name + "' (it has: " +
+                         (names.empty() ? std::string("none") : names) + ")");
+    }
+    const VirtualRobot::RobotNodeSetPtr rns = trajectory->getRobotNodeSet();
+    const VirtualRobot::RobotPtr robot = rns->getRobot();
+    const model::RobotModel& model = robot->model();
+    std::vector<model::NodeIndex> joints;
+    for (const VirtualRobot::RobotNodePtr& node : rns->getAllRobotNodes())
+        joints.push_back(node->getIndex());
+    model::NodeIndex tcp = model::kNoIndex;
+    if (!tcpName.empty())
+    {
+        tcp = model.findNode(tcpName);
+        if (tcp == model::kNoIndex)
+            throw UsageError("render: --tcp: robot " + robot->getName() + " has no node '" + tcpName + "'");
+    }
+    else if (rns->getSpec().tcp != model::kNoIndex)
+        tcp = rns->getSpec().tcp;
+    else if (!joints.empty())
+        tcp = joints.back();
+    planning::Path path;
+    for (const Eigen::VectorXf& point : trajectory->getPoints())
+        path.push_back(point.cast<double>());
+
+    for (const VirtualRobot::RobotPtr& other : scene.getRobots())
+        if (other != robot)
+            visualization::addRobot(content, *other, drawOptions);
+    for (const VirtualRobot::ObstaclePtr& obstacle : scene.getObstacles())
+        visualization::addSceneObject(content, *obstacle, drawOptions);
+    for (const VirtualRobot::ManipulationObjectPtr& object : scene.getManipulationObjects())
+        visualization::addSceneObject(content, *object, drawOptions);
+    if (path.empty())
+        throw UsageError("render: trajectory '" + name + "' has no points");
+    if (ghosts == 0)
+    {
+        model::RobotData start = robot->data();
+        model::setJointValues(model, start, joints, path.front());
+        visualization::addRobot(content, model, start, drawOptions, robot->getName());
+    }
+    else
+    {
+        visualization::GhostStyle ghostStyle;
+        ghostStyle.mode = drawOptions.mode;
+        ghostStyle.name = robot->getName();
+        visualization::addGhosts(content, model, robot->data(), joints, path, ghosts, ghostStyle);
+    }
+    visualization::PathStyle pathStyle;
+    pathStyle.nodeRadius = 8.0;
+    visualization::addTcpTrace(content, model, robot->data(), joints, tcp, path, pathStyle);
+}
 
 /// Sets `node` = `value` on the first of `robots` that has a joint of that name.
 void applyAssignment(const std::vector<VirtualRobot::RobotPtr>& robots, const std::string& node, double value)
@@ -79,6 +161,9 @@ int runRender(int argc, char** argv)
     visualization::DrawOptions drawOptions;
     visualization::RenderOptions renderOptions;
     std::vector<double> camera;
+    std::string trajectoryName;
+    std::size_t ghosts = 3;
+    std::string tcpName;
     const std::vector<std::string>& rest = options.rest;
     for (std::size_t i = 0; i < rest.size(); ++i)
     {
@@ -102,6 +187,12 @@ int runRender(int argc, char** argv)
             renderOptions.height = parsePixelSize(a, value("a number of pixels"));
         else if (a == "--frames")
             drawOptions.allFrames = true;
+        else if (a == "--trajectory")
+            trajectoryName = value("a trajectory name");
+        else if (a == "--ghosts")
+            ghosts = parseGhostCount(value("a count"));
+        else if (a == "--tcp")
+            tcpName = value("a node name");
         else if (a == "-o" || a == "--output")
             output = value("a file name");
         else if (a == "--camera")
@@ -147,7 +238,11 @@ int runRender(int argc, char** argv)
     }
     for (const auto& [node, jointValue] : assignments)
         applyAssignment(robots, node, jointValue);
-    if (scene)
+    if (!trajectoryName.empty() && !scene)
+        throw UsageError("render: --trajectory needs a scene file (" + file + " is not one)");
+    if (scene && !trajectoryName.empty())
+        addSceneWithTrajectory(content, *scene, trajectoryName, ghosts, tcpName, drawOptions);
+    else if (scene)
         visualization::addScene(content, *scene, drawOptions);
     else
         for (const VirtualRobot::RobotPtr& robot : robots)

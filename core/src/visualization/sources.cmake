@@ -7,5 +7,6 @@ target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/image.cpp
   ${CMAKE_CURRENT_LIST_DIR}/png_codec.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_drawing.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning_drawing.cpp
   ${CMAKE_CURRENT_LIST_DIR}/headless_display.cpp)
 target_link_libraries(simox-core PRIVATE ZLIB::ZLIB)
