@@ -23,5 +23,6 @@ int runMesh(int argc, char** argv);
 int runIk(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runCollide(int argc, char** argv);
+int runPlan(int argc, char** argv);
 
 } // namespace simox::tool

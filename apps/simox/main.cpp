@@ -26,6 +26,8 @@ const Command kCommands[] = {
      simox::tool::runRender},
     {"collide", "colliding pairs and minimum distance of a robot or a scene (collision world)",
      simox::tool::runCollide},
+    {"plan", "collision-free motion of a robot in a scene (planner plugins), shortcut, written",
+     simox::tool::runPlan},
 };
 
 void printHelp(std::ostream& out)

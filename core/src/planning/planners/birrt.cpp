@@ -75,6 +75,19 @@ PlannerResult BiRrt::doSolve(const ProblemDefinition& problem, Termination& term
         return true;
     };
 
+    // Straight to the goal first (Simox's BiRrt does not try): a free line ends the search in one
+    // walk, and a blocked one leaves its valid part in the start tree.
+    if (goalState)
+    {
+        const rrt::Growth direct = rrt::grow(spaceInformation(), counter(), *startTree_, 0,
+                                             goalState->state(), rrt::GrowMode::Connect, stepSize_);
+        if (direct.result == rrt::GrowResult::Reached && finish(direct.last, 0, 0))
+        {
+            result.stats.vertices = startTree_->size() + goalTree_->size();
+            return result;
+        }
+    }
+
     rrt::Tree* grown = startTree_.get();
     rrt::Tree* other = goalTree_.get();
     for (std::uint64_t iteration = 0;; ++iteration)
