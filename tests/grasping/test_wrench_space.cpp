@@ -278,10 +278,14 @@ TEST(GraspObject, TheObjectWrenchSpaceIsMadeOncePerObjectAndSettings)
     EXPECT_EQ(box.numberOfPreparations(), 1u);
     // The normalised quality is the raw epsilon over the object wrench space's.
     const auto ows = normalised.objectWrenchSpace(box);
-    ASSERT_TRUE(ows && ows->hull.valid) << (ows ? ows->hull.reason : "");
+    ASSERT_TRUE(ows && ows->valid) << (ows ? ows->reason : "");
     EXPECT_EQ(ows->faces, 12u);
     WrenchSpaceRawQuality raw;
-    EXPECT_NEAR(first.quality, raw.evaluate(in).quality / ows->hull.epsilon(), 1e-12);
+    EXPECT_NEAR(first.quality, raw.evaluate(in).quality / ows->reference, 1e-12);
+    // The epsilon from a part of the hull is the whole hull's.
+    const std::vector<Wrench> surface = contactWrenches(
+        surfaceContacts(box.mesh(), 300, 0), box.center(), box.size(), normalised.settings());
+    EXPECT_NEAR(ows->reference, wrenchHull(surface).epsilon(), 1e-9);
     EXPECT_TRUE(first.forceClosure);
     EXPECT_GT(first.quality, 0.0);
     EXPECT_LE(first.quality, 1.0 + 1e-9); // a grasp holds no better than the whole surface
@@ -346,5 +350,33 @@ TEST(OutwardFaceNormals, FacesWoundTheWrongWayAreTurnedOut)
     }
     // The object wrench space of the mis-wound box holds the origin.
     const GraspObject object(std::make_shared<const simox::geometry::TriMesh>(box));
-    EXPECT_GT(WrenchSpaceQuality().objectWrenchSpace(object)->hull.epsilon(), 0.01);
+    EXPECT_GT(WrenchSpaceQuality().objectWrenchSpace(object)->reference, 0.01);
+}
+
+TEST(WrenchSpaceEpsilon, GrowingASubsetGivesTheWholeHullsEpsilon)
+{
+    // A sphere of 80 faces with friction cones: 640 wrenches, started from 40 of them.
+    const auto sphere = std::make_shared<const simox::geometry::TriMesh>(
+        simox::geometry::tessellate(simox::geometry::Sphere{50.0f}));
+    const GraspObject object(sphere);
+    WrenchSpaceSettings settings;
+    std::vector<GraspContact> surface = surfaceContacts(*sphere, 60, 3);
+    const std::vector<Wrench> wrenches =
+        contactWrenches(surface, object.center(), object.size(), settings);
+    const WrenchHull whole = wrenchHullFacets(wrenches);
+    ASSERT_TRUE(whole.valid) << whole.reason;
+    const EpsilonResult part = wrenchSpaceEpsilon(wrenches, 40);
+    ASSERT_TRUE(part.valid) << part.reason;
+    EXPECT_GT(part.rounds, 1);
+    EXPECT_LT(part.subsetPoints, wrenches.size());
+    EXPECT_NEAR(part.epsilon, whole.epsilon(), 1e-9);
+    EXPECT_GT(part.epsilon, 0.0);
+    // Points all on one side of the origin: epsilon 0, as the whole hull says.
+    std::vector<GraspContact> top;
+    for (const GraspContact& c : surface)
+        if (c.normal.z() > 0.3)
+            top.push_back(c);
+    const std::vector<Wrench> oneSide = contactWrenches(top, object.center(), object.size(), settings);
+    EXPECT_EQ(wrenchSpaceEpsilon(oneSide, 16).epsilon, 0.0);
+    EXPECT_EQ(wrenchHullFacets(oneSide).epsilon(), 0.0);
 }

@@ -120,7 +120,10 @@ bool WrenchHull::containsOriginSimox(double tolerance) const
                        [&](const Facet& f) { return f.offset <= tolerance; });
 }
 
-WrenchHull wrenchHull(const std::vector<Wrench>& points)
+namespace
+{
+
+WrenchHull computeHull(const std::vector<Wrench>& points, bool withVolume)
 {
     WrenchHull hull;
     if (points.size() < 7)
@@ -152,8 +155,11 @@ WrenchHull wrenchHull(const std::vector<Wrench>& points)
                                       False, flags, nullptr, errors);
     if (exitCode == 0)
     {
-        qh_getarea(qh, qh->facet_list);
-        hull.volume = qh->totvol;
+        if (withVolume)
+        {
+            qh_getarea(qh, qh->facet_list);
+            hull.volume = qh->totvol;
+        }
         facetT* facet = nullptr;
         FORALLfacets
         {
@@ -172,7 +178,7 @@ WrenchHull wrenchHull(const std::vector<Wrench>& points)
         }
         if (hull.numberOfVertices > 0)
             hull.vertexCentroid /= static_cast<double>(hull.numberOfVertices);
-        hull.valid = !hull.facets.empty() && hull.volume > 0.0;
+        hull.valid = !hull.facets.empty() && (!withVolume || hull.volume > 0.0);
         if (!hull.valid)
             hull.reason = "the wrench space has no volume";
     }
@@ -190,6 +196,120 @@ WrenchHull wrenchHull(const std::vector<Wrench>& points)
     }
     std::free(messages);
     return hull;
+}
+
+} // namespace
+
+WrenchHull wrenchHull(const std::vector<Wrench>& points)
+{
+    return computeHull(points, true);
+}
+
+WrenchHull wrenchHullFacets(const std::vector<Wrench>& points)
+{
+    return computeHull(points, false);
+}
+
+EpsilonResult wrenchSpaceEpsilon(const std::vector<Wrench>& points, std::size_t startPoints)
+{
+    EpsilonResult result;
+    for (const Wrench& w : points)
+        if (!w.allFinite())
+        {
+            result.reason = "a wrench is not finite (NaN or infinite contact)";
+            return result;
+        }
+    std::vector<std::uint8_t> inSubset(points.size(), 0);
+    std::vector<Wrench> subset;
+    auto take = [&](std::size_t i)
+    {
+        if (!inSubset[i])
+        {
+            inSubset[i] = 1;
+            subset.push_back(points[i]);
+        }
+    };
+    const std::size_t stride = std::max<std::size_t>(1, points.size() / std::max<std::size_t>(startPoints, 7));
+    for (std::size_t i = 0; i < points.size(); i += stride)
+        take(i);
+    // The extreme points along each axis, so the first hull already spans every direction.
+    for (int k = 0; k < 6 && !points.empty(); ++k)
+    {
+        std::size_t lo = 0, hi = 0;
+        for (std::size_t i = 1; i < points.size(); ++i)
+        {
+            if (points[i][k] < points[lo][k])
+                lo = i;
+            if (points[i][k] > points[hi][k])
+                hi = i;
+        }
+        take(lo);
+        take(hi);
+    }
+    constexpr std::size_t kFacetsPerRound = 24;
+    constexpr double kBeyond = 1e-9;
+    std::vector<std::pair<double, std::size_t>> nearest;
+    for (;;)
+    {
+        ++result.rounds;
+        const WrenchHull hull = wrenchHullFacets(subset);
+        result.subsetPoints = subset.size();
+        if (!hull.valid)
+        {
+            if (subset.size() == points.size())
+            {
+                result.reason = hull.reason;
+                return result;
+            }
+            for (std::size_t i = 0; i < points.size(); ++i)
+                take(i); // a degenerate subset: fall back to every point
+            continue;
+        }
+        nearest.clear();
+        for (std::size_t f = 0; f < hull.facets.size(); ++f)
+            nearest.emplace_back(-hull.facets[f].offset, f);
+        const std::size_t count = std::min(kFacetsPerRound, nearest.size());
+        std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(count),
+                          nearest.end());
+        bool nearestSupported = true;
+        std::size_t added = 0;
+        for (std::size_t r = 0; r < count; ++r)
+        {
+            const WrenchHull::Facet& facet = hull.facets[nearest[r].second];
+            double farthest = kBeyond;
+            std::size_t pick = points.size();
+            for (std::size_t i = 0; i < points.size(); ++i)
+            {
+                if (inSubset[i])
+                    continue;
+                const double beyond = facet.normal.dot(points[i]) + facet.offset;
+                if (beyond > farthest)
+                {
+                    farthest = beyond;
+                    pick = i;
+                }
+            }
+            if (pick == points.size())
+            {
+                if (r == 0)
+                    break; // the nearest facet supports every point: done
+                continue;
+            }
+            if (r == 0)
+                nearestSupported = false;
+            if (!inSubset[pick])
+            {
+                take(pick);
+                ++added;
+            }
+        }
+        if (nearestSupported || added == 0)
+        {
+            result.valid = true;
+            result.epsilon = std::max(0.0, nearest.front().first);
+            return result;
+        }
+    }
 }
 
 std::vector<GraspContact> surfaceContacts(const geometry::TriMesh& mesh, std::size_t maxFaces,

@@ -86,11 +86,16 @@ WrenchSpaceSettings WrenchSpaceMeasure::settings() const
     return s;
 }
 
-WrenchHull WrenchSpaceMeasure::graspWrenchSpace(const GraspQualityInput& input) const
+std::vector<Wrench> WrenchSpaceMeasure::graspWrenches(const GraspQualityInput& input) const
 {
     const Eigen::Vector3d center = input.object ? input.object->center() : input.objectCenter;
     const double size = input.object ? input.object->size() : input.objectSize;
-    return wrenchHull(contactWrenches(input.contacts, center, size, settings()));
+    return contactWrenches(input.contacts, center, size, settings());
+}
+
+WrenchHull WrenchSpaceMeasure::graspWrenchSpace(const GraspQualityInput& input) const
+{
+    return wrenchHull(graspWrenches(input));
 }
 
 std::shared_ptr<const ObjectPreparation> WrenchSpaceMeasure::doPrepare(const GraspObject& object) const
@@ -102,8 +107,20 @@ std::shared_ptr<const ObjectPreparation> WrenchSpaceMeasure::doPrepare(const Gra
         surfaceContacts(object.mesh(), static_cast<std::size_t>(owsFaces),
                         static_cast<std::uint64_t>(owsSeed));
     ows->faces = surface.size();
-    ows->hull = wrenchHull(contactWrenches(surface, object.center(), object.size(), settings()));
-    ows->reference = simoxCompatible() ? ows->hull.minOffsetFromCentroid() : ows->hull.epsilon();
+    const std::vector<Wrench> wrenches =
+        contactWrenches(surface, object.center(), object.size(), settings());
+    if (variant_ == Variant::Normalized)
+    {
+        const EpsilonResult epsilon = wrenchSpaceEpsilon(wrenches);
+        ows->valid = epsilon.valid;
+        ows->reason = epsilon.reason;
+        ows->reference = epsilon.epsilon;
+        return ows;
+    }
+    ows->hull = wrenchHull(wrenches);
+    ows->valid = ows->hull.valid;
+    ows->reason = ows->hull.reason;
+    ows->reference = variant_ == Variant::Volume ? ows->hull.volume : ows->hull.minOffsetFromCentroid();
     return ows;
 }
 
@@ -117,45 +134,47 @@ GraspQualityResult WrenchSpaceMeasure::doEvaluate(const GraspQualityInput& input
 {
     if (std::string bad = checkContacts(input, 2); !bad.empty())
         return zero(bad);
-    const WrenchHull gws = graspWrenchSpace(input);
-    if (!gws.valid)
-        return zero("no grasp wrench space: " + gws.reason);
-    GraspQualityResult result;
-    result.forceClosure = simoxCompatible() ? gws.containsOriginSimox()
-                                            : gws.containsOriginStrictly(kInteriorMargin);
     std::shared_ptr<const ObjectWrenchSpace> ows;
     if (needsObject())
     {
         if (!input.object)
             return zero(name() + " needs the object (its wrench space); got contacts alone");
         ows = objectWrenchSpace(*input.object);
-        if (!ows || !ows->hull.valid)
-            return zero("no object wrench space: " + (ows ? ows->hull.reason : std::string()));
-    }
-    switch (variant_)
-    {
-    case Variant::Normalized:
+        if (!ows || !ows->valid)
+            return zero("no object wrench space: " + (ows ? ows->reason : std::string()));
         if (!(ows->reference > 0.0))
             return zero("the object wrench space does not contain the origin");
-        result.quality = gws.epsilon() / ows->reference;
-        break;
-    case Variant::Raw:
-        result.quality = gws.epsilon();
-        break;
-    case Variant::SimoxNormalized:
-        if (!(ows->reference > 0.0))
-            return zero("the object wrench space has no positive offset");
-        result.quality = gws.minOffsetFromCentroid() / ows->reference;
-        break;
-    case Variant::SimoxRaw:
-        result.quality = gws.minOffsetFromCentroid();
-        break;
-    case Variant::Volume:
-        result.quality = ows->hull.volume > 0.0 ? gws.volume / ows->hull.volume : 0.0;
-        break;
-    case Variant::ForceClosure:
-        result.quality = result.forceClosure ? 1.0 : 0.0;
-        break;
+    }
+    GraspQualityResult result;
+    const std::vector<Wrench> wrenches = graspWrenches(input);
+    if (simoxCompatible() || variant_ == Variant::Volume)
+    {
+        const WrenchHull gws = wrenchHull(wrenches);
+        if (!gws.valid)
+            return zero("no grasp wrench space: " + gws.reason);
+        result.forceClosure = simoxCompatible() ? gws.containsOriginSimox()
+                                                : gws.containsOriginStrictly(kInteriorMargin);
+        if (variant_ == Variant::SimoxNormalized)
+            result.quality = gws.minOffsetFromCentroid() / ows->reference;
+        else if (variant_ == Variant::SimoxRaw)
+            result.quality = gws.minOffsetFromCentroid();
+        else
+            result.quality = gws.volume / ows->reference;
+    }
+    else
+    {
+        // From 12 wrenches (plus the axis extremes) up: 2-3 times faster than the whole hull of
+        // a grasp's 30-60 wrenches, with the same epsilon.
+        const EpsilonResult epsilon = wrenchSpaceEpsilon(wrenches, 12);
+        if (!epsilon.valid)
+            return zero("no grasp wrench space: " + epsilon.reason);
+        result.forceClosure = epsilon.epsilon > kInteriorMargin;
+        if (variant_ == Variant::Normalized)
+            result.quality = epsilon.epsilon / ows->reference;
+        else if (variant_ == Variant::Raw)
+            result.quality = epsilon.epsilon;
+        else
+            result.quality = result.forceClosure ? 1.0 : 0.0;
     }
     if (result.quality == 0.0 && result.reason.empty())
         result.reason = "the origin is not inside the grasp wrench space (no force closure)";

@@ -82,6 +82,29 @@ struct WrenchHull
 /// Never throws for bad points: fewer than 7, a non-finite one, or a qhull failure give
 /// valid = false and the reason.
 SIMOX_CORE_EXPORT WrenchHull wrenchHull(const std::vector<Wrench>& points);
+/// The same without the volume (which costs a determinant per facet), for callers that only
+/// read facets.
+SIMOX_CORE_EXPORT WrenchHull wrenchHullFacets(const std::vector<Wrench>& points);
+
+/// The Ferrari-Canny epsilon of conv(points) without the whole hull, for large point sets (the
+/// object wrench space's hull has some 400,000 facets): the hull of a subset is grown by the
+/// points beyond its nearest facets until its nearest facet has no point beyond it. That facet's
+/// plane then supports every point, so it is a facet plane of the whole hull, and the subset's
+/// in-ball lies in the whole hull: the epsilon is exact (up to qhull's joggle).
+struct EpsilonResult
+{
+    bool valid = false;
+    std::string reason;
+    /// 0 when the origin is not strictly inside.
+    double epsilon = 0.0;
+    /// Points in the last subset hull, and the hulls computed.
+    std::size_t subsetPoints = 0;
+    int rounds = 0;
+};
+
+/// `startPoints`: the first subset's size (every k-th point); all points when there are fewer.
+SIMOX_CORE_EXPORT EpsilonResult wrenchSpaceEpsilon(const std::vector<Wrench>& points,
+                                                   std::size_t startPoints = 48);
 
 /// The surface contacts of the object wrench space: the centroid and outward normal
 /// (outwardFaceNormals) of up to

@@ -30,11 +30,17 @@ namespace simox::grasping
 class ObjectWrenchSpace final : public ObjectPreparation
 {
   public:
-    WrenchHull hull;
+    /// False when the wrench space could not be made (reason says why).
+    bool valid = false;
+    std::string reason;
     /// The faces its contacts came from.
     std::size_t faces = 0;
-    /// The measure that made it normalises by this (its epsilon or centroid offset).
+    /// What the measure that made it normalises by: the epsilon (wrench-space), Simox's
+    /// centroid offset (wrench-space-simox) or the volume (wrench-space-volume).
     double reference = 0.0;
+    /// The whole hull, made only by the measures that need it (the Simox and volume variants:
+    /// some 400,000 facets and seconds for 300 faces); the epsilon needs only a part of it.
+    WrenchHull hull;
 };
 
 /// The wrench-space family; each built-in name is one Variant.
@@ -65,7 +71,8 @@ class SIMOX_CORE_EXPORT WrenchSpaceMeasure : public GraspQualityMeasure
     std::int64_t owsSeed = 0;
 
     WrenchSpaceSettings settings() const;
-    /// The hull of the contacts' wrenches.
+    /// The contacts' wrenches, and their hull (with its volume).
+    std::vector<Wrench> graspWrenches(const GraspQualityInput& input) const;
     WrenchHull graspWrenchSpace(const GraspQualityInput& input) const;
     /// The object's wrench space for this measure's settings, cached in the object.
     std::shared_ptr<const ObjectWrenchSpace> objectWrenchSpace(const GraspObject& object) const;
