@@ -48,7 +48,7 @@ constexpr const char* kHelp =
                   [--start CONFIG | --start-q V,V,...]
                   (--goal CONFIG | --goal-q V,V,... | --grasp OBJECT:GRASP)
                   [--planner NAME] [--param KEY=VALUE ...] [--seed N] [--time-limit S]
-                  [--resolution R] [--shortcut N] [-o OUT.xml] [--json]
+                  [--resolution R] [--shortcut N] [--no-self-collision] [-o OUT.xml] [--json]
                   [--data-path DIR] [--config FILE]
 
 Plans a collision-free motion of the joints of node set SET of the scene's robot NAME (the
@@ -56,7 +56,8 @@ first robot by default) from the start (a configuration of the scene, the values
 or mm in the set's order, or the robot's current values) to the goal (a configuration, values,
 or a grasp of a manipulation object of the scene, reached by IK). Everything else in the scene
 stands still: pairs in which no body moves with SET's joints (a base on a table) are not
-checked. Every path is re-checked at a quarter of --resolution (the edge-checking step in the
+checked; --no-self-collision leaves out the robot's pairs with itself (for coarse models whose
+links overlap, as the Panda boxes of ../shared/bench). Every path is re-checked at a quarter of --resolution (the edge-checking step in the
 joint space's metric, default 0.05) and shortcut N times (default 100; 0: not at all).
 
 --planner takes any planner the registry found: rrt, birrt (default; ik-rrt with --grasp),
@@ -194,6 +195,7 @@ int runPlan(int argc, char** argv)
     double timeLimit = 10.0, resolution = 0.05;
     long long seed = 0;
     bool seedGiven = false;
+    bool selfCollision = true;
     int shortcutAttempts = 100;
     for (std::size_t i = 0; i < options.rest.size(); ++i)
     {
@@ -255,6 +257,8 @@ int runPlan(int argc, char** argv)
                 throw UsageError("plan: --shortcut expects a whole number in [0, 1000000]");
             shortcutAttempts = static_cast<int>(number);
         }
+        else if (a == "--no-self-collision")
+            selfCollision = false;
         else if (a == "-o" || a == "--output")
             output = value("a file");
         else if (a.rfind("-", 0) == 0)
@@ -299,6 +303,15 @@ int runPlan(int argc, char** argv)
     const collision::CollisionWorldPtr world =
         VirtualRobot::buildCollisionWorld(*scene, checker->getBackend(), robot->getName());
     collision::PairSet pairs = movingPairs(*world, robot->model(), joints);
+    if (!selfCollision)
+    {
+        const collision::BodyGroup links = world->robotBodies();
+        std::vector<collision::BodyPair> kept;
+        for (const collision::BodyPair& pair : pairs.pairs())
+            if (!(links.contains(pair.first) && links.contains(pair.second)))
+                kept.push_back(pair);
+        pairs = collision::PairSet(world->numberOfBodies(), std::move(kept));
+    }
     // With --grasp, the hand of the grasp's end effector may touch the grasped object.
     VirtualRobot::ManipulationObjectPtr graspedObject;
     VirtualRobot::GraspPtr grasp;

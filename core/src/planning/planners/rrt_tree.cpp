@@ -21,8 +21,15 @@ GrowMode growModeFromName(const std::string& name, const std::string& parameter)
                     "': expected extend, connect or connect-complete, got '" + name + "'");
 }
 
+Tree::Tree(const StateSpace& space, int id) : space_(&space), id_(id)
+{
+    for (Eigen::Index i = 0; i < space.weights().size(); ++i)
+        squaredWeights_.push_back(space.weights()[i] * space.weights()[i]);
+}
+
 long Tree::add(const State& state, long parent)
 {
+    flat_.insert(flat_.end(), state.data(), state.data() + state.size());
     states_.push_back(state);
     parents_.push_back(parent);
     dead_.push_back(0);
@@ -34,6 +41,7 @@ void Tree::clear()
     states_.clear();
     parents_.clear();
     dead_.clear();
+    flat_.clear();
 }
 
 void Tree::kill(long node)
@@ -58,16 +66,45 @@ std::vector<long> Tree::branchNodes(long node) const
 
 long Tree::nearest(const State& target) const
 {
+    if (space_->anyWraps())
+    {
+        long best = -1;
+        double bestDistance = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < states_.size(); ++i)
+        {
+            if (dead_[i])
+                continue;
+            const double d = space_->distance(states_[i], target);
+            if (d < bestDistance)
+            {
+                bestDistance = d;
+                best = static_cast<long>(i);
+            }
+        }
+        return best;
+    }
+    // Without wrapping dimensions: squared weighted distances over contiguous rows, a row given
+    // up as soon as its partial sum exceeds the best (the same order as the metric's minimum).
+    const std::size_t n = static_cast<std::size_t>(target.size());
+    const double* goal = target.data();
+    const double* weights = squaredWeights_.data();
     long best = -1;
-    double bestDistance = std::numeric_limits<double>::infinity();
+    double bestSquared = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < states_.size(); ++i)
     {
         if (dead_[i])
             continue;
-        const double d = space_->distance(states_[i], target);
-        if (d < bestDistance)
+        const double* row = flat_.data() + i * n;
+        double sum = 0.0;
+        std::size_t k = 0;
+        for (; k < n && sum < bestSquared; ++k)
         {
-            bestDistance = d;
+            const double d = row[k] - goal[k];
+            sum += weights[k] * d * d;
+        }
+        if (k == n && sum < bestSquared)
+        {
+            bestSquared = sum;
             best = static_cast<long>(i);
         }
     }

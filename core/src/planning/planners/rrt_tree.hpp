@@ -42,7 +42,7 @@ struct Growth
 class Tree
 {
   public:
-    Tree(const StateSpace& space, int id) : space_(&space), id_(id) {}
+    Tree(const StateSpace& space, int id);
 
     long add(const State& state, long parent);
     std::size_t size() const { return states_.size(); }
@@ -69,6 +69,9 @@ class Tree
     std::vector<State> states_;
     std::vector<long> parents_;
     std::vector<char> dead_;
+    /// The states again, row after row, for the nearest-neighbour scan (contiguous memory).
+    std::vector<double> flat_;
+    std::vector<double> squaredWeights_;
 };
 
 /// Grows `tree` from node `from` towards `target` in `mode`, a node at most `stepSize` from the

@@ -19,7 +19,7 @@ class Tree;
 /// Goals: a GoalState (the goal tree's root) or a GoalSampler (goal roots sampled during the
 /// search, as IK-RRT). Parameters: mode_a, mode_b (how the tree grown towards a random state
 /// and the other tree grow: extend | connect | connect-complete, both connect by default),
-/// step_size (0.1, the longest tree edge), goal_probability (0.1: the chance per iteration of
+/// step_size (1.0, the longest tree edge), goal_probability (0.1: the chance per iteration of
 /// sampling a new goal root, with a GoalSampler), seed, max_iterations (0: only the
 /// termination condition).
 class SIMOX_CORE_EXPORT BiRrt : public Planner
@@ -42,7 +42,7 @@ class SIMOX_CORE_EXPORT BiRrt : public Planner
     bool requireSampler_ = false;
     std::string modeA_ = "connect";
     std::string modeB_ = "connect";
-    double stepSize_ = 0.1;
+    double stepSize_ = 1.0;
     double goalProbability_ = 0.1;
     std::uint64_t seed_ = 0;
     std::uint64_t maxIterations_ = 0;

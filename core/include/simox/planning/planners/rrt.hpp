@@ -17,7 +17,7 @@ class Tree;
 
 /// Goals: a GoalState (grown towards with the bias) or a GoalRegion (every new node tested).
 /// Parameters: mode (extend | connect | connect-complete, Simox's eConnect by default),
-/// goal_bias (0.1), step_size (0.1, the longest tree edge), seed, max_iterations (0: only the
+/// goal_bias (0.1), step_size (1.0, the longest tree edge), seed, max_iterations (0: only the
 /// termination condition).
 class SIMOX_CORE_EXPORT Rrt final : public Planner
 {
@@ -33,7 +33,7 @@ class SIMOX_CORE_EXPORT Rrt final : public Planner
   private:
     std::string mode_ = "connect";
     double goalBias_ = 0.1;
-    double stepSize_ = 0.1;
+    double stepSize_ = 1.0;
     std::uint64_t seed_ = 0;
     std::uint64_t maxIterations_ = 0;
     std::unique_ptr<rrt::Tree> tree_;
