@@ -236,3 +236,30 @@ TEST(Planner, ReChecksEveryPathBeforeCallingItASolution)
     // The same planner where the straight line is free: a solution.
     EXPECT_TRUE(planner.solve(Eigen::Vector2d(1, 1), Eigen::Vector2d(4, 9), 1.0).status.solved());
 }
+
+TEST(BiRrt, TakesTheWayAroundThroughTheWrapOfALimitlessJoint)
+{
+    // An angle that wraps and a box dimension; a wall at angle in [-0.5, 0.5] for every y
+    // blocks the direct way from -1 to 1, so the path must pass through +-pi.
+    auto space = std::make_shared<simox::planning::StateSpace>(std::vector<simox::planning::StateDimension>{
+        {"angle", -M_PI, M_PI, 1.0, true}, {"y", 0.0, 1.0, 1.0, false}});
+    auto checker = std::make_shared<simox::planning::FunctionValidityChecker>(
+        [](const State& s) { return std::abs(s[0]) > 0.5; });
+    auto si = std::make_shared<simox::planning::SpaceInformation>(space, checker, 0.02);
+    simox::planning::BiRrt planner;
+    planner.setup(si, {{"seed", std::int64_t{3}}});
+    const auto result = planner.solve(Eigen::Vector2d(-1.0, 0.5), Eigen::Vector2d(1.0, 0.5), 10.0);
+    ASSERT_TRUE(result.status.solved()) << result.status.toString();
+    bool crossedTheWrap = false;
+    for (std::size_t i = 0; i + 1 < result.path.size(); ++i)
+    {
+        // Each motion takes the shorter arc; one of them crosses from near -pi to near +pi.
+        const double a = result.path[i][0], b = result.path[i + 1][0];
+        crossedTheWrap = crossedTheWrap || (a * b < 0 && std::abs(a) > 2.0 && std::abs(b) > 2.0) ||
+                         std::abs(std::abs(a) - M_PI) < 1e-9;
+        const auto dense = simox::planning::densifyPath(*space, {result.path[i], result.path[i + 1]}, 0.001);
+        for (const State& s : dense)
+            ASSERT_GT(std::abs(s[0]), 0.5) << "through the wall at " << s.transpose();
+    }
+    EXPECT_TRUE(crossedTheWrap);
+}
