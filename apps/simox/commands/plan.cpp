@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "model_files.hpp"
 #include "option_values.hpp"
+#include "scene_planning.hpp"
 
 #include <VirtualRobot/CollisionDetection/CollisionChecker.h>
 #include <VirtualRobot/CollisionDetection/SceneCollisionWorld.h>
@@ -150,26 +151,6 @@ planning::State configurationState(const VirtualRobot::Scene& scene,
     return state;
 }
 
-/// Every checked pair of `world` in which at least one body moves with `joints`.
-collision::PairSet movingPairs(const collision::CollisionWorld& world, const model::RobotModel& model,
-                               const std::vector<model::NodeIndex>& joints)
-{
-    std::vector<model::NodeIndex> moved;
-    for (std::size_t n = 0; n < model.numberOfNodes(); ++n)
-        for (model::NodeIndex joint : joints)
-            if (model.isAncestorOrSelf(joint, static_cast<model::NodeIndex>(n)))
-            {
-                moved.push_back(static_cast<model::NodeIndex>(n));
-                break;
-            }
-    const collision::BodyGroup movers = world.bodiesOfNodes(moved);
-    std::vector<collision::BodyPair> pairs;
-    for (const collision::BodyPair& pair : world.allPairs().pairs())
-        if (movers.contains(pair.first) || movers.contains(pair.second))
-            pairs.push_back(pair);
-    return collision::PairSet(world.numberOfBodies(), std::move(pairs));
-}
-
 std::string describeState(const planning::State& state)
 {
     std::ostringstream out;
@@ -289,31 +270,10 @@ int runPlan(int argc, char** argv)
     VirtualRobot::RobotNodeSetPtr set = robot->getRobotNodeSet(setName);
     if (!set)
         throw UsageError("plan: robot '" + robot->getName() + "' has no node set '" + setName + "'");
-    std::vector<model::NodeIndex> joints;
-    for (const VirtualRobot::RobotNodePtr& node : set->getAllRobotNodes())
-    {
-        if (robot->model().node(node->getIndex()).jointIndex == model::kNoIndex)
-            throw UsageError("plan: node '" + node->getName() + "' of set '" + setName +
-                             "' is fixed; plan over joints only");
-        joints.push_back(node->getIndex());
-    }
-
-    // The world: the robot moves, the rest of the scene at its poses; the pairs that can change.
-    const VirtualRobot::CollisionCheckerPtr checker = VirtualRobot::CollisionChecker::fromConfig(config);
-    const collision::CollisionWorldPtr world =
-        VirtualRobot::buildCollisionWorld(*scene, checker->getBackend(), robot->getName());
-    collision::PairSet pairs = movingPairs(*world, robot->model(), joints);
-    if (!selfCollision)
-    {
-        const collision::BodyGroup links = world->robotBodies();
-        std::vector<collision::BodyPair> kept;
-        for (const collision::BodyPair& pair : pairs.pairs())
-            if (!(links.contains(pair.first) && links.contains(pair.second)))
-                kept.push_back(pair);
-        pairs = collision::PairSet(world->numberOfBodies(), std::move(kept));
-    }
     // With --grasp, the hand of the grasp's end effector may touch the grasped object.
-    VirtualRobot::ManipulationObjectPtr graspedObject;
+    ScenePlanningOptions planningOptions;
+    planningOptions.selfCollision = selfCollision;
+    planningOptions.resolution = resolution;
     VirtualRobot::GraspPtr grasp;
     if (!graspText.empty())
     {
@@ -322,59 +282,39 @@ int runPlan(int argc, char** argv)
             throw UsageError("plan: --grasp expects OBJECT:GRASP, got '" + graspText + "'");
         const std::string objectName = graspText.substr(0, colon);
         const std::string graspName = graspText.substr(colon + 1);
-        graspedObject = scene->getManipulationObject(objectName);
-        if (!graspedObject)
+        planningOptions.graspedObject = scene->getManipulationObject(objectName);
+        if (!planningOptions.graspedObject)
             throw UsageError("plan: the scene has no manipulation object '" + objectName + "'");
-        VirtualRobot::GraspSetPtr graspSet;
-        for (const VirtualRobot::GraspSetPtr& candidate : graspedObject->getGraspSets())
+        for (const VirtualRobot::GraspSetPtr& candidate : planningOptions.graspedObject->getGraspSets())
             if (!grasp && candidate->getGrasp(graspName))
             {
                 grasp = candidate->getGrasp(graspName);
-                graspSet = candidate;
+                planningOptions.endEffector = candidate->getEndEffector();
             }
         if (!grasp)
             throw UsageError("plan: object '" + objectName + "' has no grasp '" + graspName + "'");
-        if (const VirtualRobot::EndEffectorPtr eef = robot->getEndEffector(graspSet->getEndEffector()))
-        {
-            std::vector<model::NodeIndex> hand;
-            for (const VirtualRobot::RobotNodePtr& node : eef->getAllNodes())
-                hand.push_back(node->getIndex());
-            const collision::BodyGroup handBodies = world->bodiesOfNodes(hand);
-            const collision::BodyIndex objectBody = world->findBody(objectName);
-            std::vector<collision::BodyPair> kept;
-            for (const collision::BodyPair& pair : pairs.pairs())
-                if (!((pair.first == objectBody && handBodies.contains(pair.second)) ||
-                      (pair.second == objectBody && handBodies.contains(pair.first))))
-                    kept.push_back(pair);
-            pairs = collision::PairSet(world->numberOfBodies(), std::move(kept));
-        }
     }
-    auto validity = std::make_shared<planning::RobotStateValidityChecker>(world, joints,
-                                                                          robot->data(), pairs);
-    auto information = std::make_shared<planning::SpaceInformation>(
-        planning::jointStateSpace(robot->model(), joints), validity, resolution);
+    const VirtualRobot::CollisionCheckerPtr checker = VirtualRobot::CollisionChecker::fromConfig(config);
+    ScenePlanning setup;
+    try
+    {
+        setup = makeScenePlanning(*scene, robot, set, checker, planningOptions);
+    }
+    catch (const UsageError& e)
+    {
+        throw UsageError(std::string("plan: ") + e.what());
+    }
+    const std::vector<model::NodeIndex>& joints = setup.joints;
+    const auto& validity = setup.validity;
+    const auto& information = setup.information;
     const planning::StateSpace& space = information->space();
 
     const planning::State start =
         configurationState(*scene, robot, set, "--start", startName, startList);
     auto refuse = [&](const std::string& what, const planning::State& state) -> int
     {
-        std::string reason = !validity->withinLimits(state) ? "is out of the joint limits"
-                                                             : "is in collision";
-        if (validity->withinLimits(state))
-        {
-            const collision::WorldCollisionResult hits = world->collide(
-                validity->dataAt(state), [&] {
-                    collision::WorldCollisionRequest request;
-                    request.stopAtFirst = true;
-                    request.scope.pairs = &pairs;
-                    return request;
-                }());
-            if (!hits.pairs.empty())
-                reason += " (" + world->body(hits.pairs.front().first).name + " with " +
-                          world->body(hits.pairs.front().second).name + ")";
-        }
-        throw UsageError("plan: the " + what + " (" + describeState(state) + ") " + reason);
+        throw UsageError("plan: the " + what + " (" + describeState(state) + ") " +
+                         setup.whyInvalid(state));
     };
     if (!information->isValid(start))
         return refuse("start", start);
@@ -395,7 +335,7 @@ int runPlan(int argc, char** argv)
     {
         defaultPlanner = "ik-rrt";
         const std::string graspName = grasp->getName();
-        const VirtualRobot::ManipulationObjectPtr object = graspedObject;
+        const VirtualRobot::ManipulationObjectPtr object = planningOptions.graspedObject;
         if (!set->getTCP())
             throw UsageError("plan: --grasp needs a TCP; node set '" + setName + "' has none");
         const std::string ikName = config.backend("ik-solver").empty() ? "jacobian"
