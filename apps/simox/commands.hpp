@@ -24,5 +24,6 @@ int runIk(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runCollide(int argc, char** argv);
 int runPlan(int argc, char** argv);
+int runGrasp(int argc, char** argv);
 
 } // namespace simox::tool

@@ -28,6 +28,8 @@ const Command kCommands[] = {
      simox::tool::runCollide},
     {"plan", "collision-free motion of a robot in a scene (planner plugins), shortcut, written",
      simox::tool::runPlan},
+    {"grasp", "grasps of a hand on an object: plan them into the object's file, or evaluate them",
+     simox::tool::runGrasp},
 };
 
 void printHelp(std::ostream& out)
