@@ -21,3 +21,13 @@ add_test(NAME layers_engine_cannot_include_the_facade
   COMMAND_EXPAND_LISTS)
 set_tests_properties(layers_engine_cannot_include_the_facade PROPERTIES
   PASS_REGULAR_EXPRESSION "VirtualRobot/Robot.h: No such file or directory")
+
+# The same for the manual's GraspStudio headers (facade/include/GraspPlanning).
+add_test(NAME layers_engine_cannot_include_graspstudio
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
+          "-I$<JOIN:$<TARGET_PROPERTY:simox-core,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+          "-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+          ${CMAKE_CURRENT_SOURCE_DIR}/includes_graspstudio.cpp
+  COMMAND_EXPAND_LISTS)
+set_tests_properties(layers_engine_cannot_include_graspstudio PROPERTIES
+  PASS_REGULAR_EXPRESSION "GraspPlanning/GraspStudio.h: No such file or directory")
