@@ -10,12 +10,9 @@ export SIMOX_PLUGIN_PATH="$build_dir/lib/simox/plugins${SIMOX_PLUGIN_PATH:+:$SIM
 echo "== the demo robot =="
 "$simox" info "$root/data/robots/demo_arm/demo_arm.xml"
 echo
-echo "== the demo scene =="
-"$simox" demo --scene "$root/data/scenes/demo_scene.xml"
-echo
 echo "== plugins =="
 "$simox" plugins
 echo
-echo "== the demo scene, rendered offscreen (osg; no X server needed) =="
+echo "== the pipeline: the demo scene, grasps for the cup, IK, a motion, files and pictures =="
 mkdir -p "$root/out"
-"$simox" render "$root/data/scenes/demo_scene.xml" --width 800 --height 600 -o "$root/out/demo.png"
+"$simox" demo --scene "$root/data/scenes/demo_scene.xml" --out "$root/out"

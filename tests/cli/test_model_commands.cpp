@@ -176,7 +176,8 @@ TEST(SimoxModelCommands, FileErrorsReadFileLineMessage)
 
 TEST(SimoxDemo, PrintsTheSceneAndTheTcpAtItsConfigurations)
 {
-    const ToolRun run = simox("demo --scene " + (simox::test::projectDataDir() / "scenes/demo_scene.xml").string());
+    const ToolRun run = simox("demo --summary-only --scene " +
+                              (simox::test::projectDataDir() / "scenes/demo_scene.xml").string());
     ASSERT_EQ(run.status, 0) << run.err;
     EXPECT_NE(run.out.find("scene 'DemoScene'"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("configuration 'home'"), std::string::npos) << run.out;
