@@ -13,6 +13,7 @@
 #include <VirtualRobot/XML/RobotIO.h>
 #include <shared_data.hpp>
 #include <simox/grasping/grasp_planner.hpp>
+#include <simox/grasping/grasp_pose_uncertainty.hpp>
 #include <simox/grasping/wrench_space_measures.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_registry.hpp>
@@ -164,4 +165,37 @@ TEST_F(PlanOnABox, PlacingTheHandAgainAndAgainKeepsItsPoseRigid)
     const Eigen::Matrix3d r = data.basePose.linear();
     EXPECT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_TRUE(data.globalPose(approach.gcp()).isApprox(target, 1e-9));
+}
+
+TEST_F(PlanOnABox, PoseUncertaintyWithoutNoiseIsTheGraspItselfAndNoiseLowersIt)
+{
+    const grasping::GraspPlanner p = planner(0.01);
+    grasping::GraspPlanRequest request;
+    request.seed = 3;
+    const grasping::GraspPlanResult planned = p.plan(request, robot->data());
+    ASSERT_EQ(planned.grasps.size(), 1u);
+    const grasping::Grasp& g = planned.grasps[0];
+    grasping::PoseUncertaintySettings exact;
+    exact.position = 0.0;
+    exact.angle = 0.0;
+    exact.samples = 5;
+    const grasping::PoseUncertaintyResult same = grasping::evaluatePoseUncertainty(p, g, robot->data(), exact);
+    EXPECT_EQ(same.samples, 5u);
+    EXPECT_EQ(same.forceClosure, 5u);
+    EXPECT_DOUBLE_EQ(same.forceClosureRate, 1.0);
+    EXPECT_NEAR(same.averageQuality, g.quality, 1e-9);
+    // Simox's defaults (10 mm, 5 degrees, normal): some samples fail, reproducibly by seed.
+    grasping::PoseUncertaintySettings noisy;
+    noisy.samples = 30;
+    noisy.seed = 9;
+    const grasping::PoseUncertaintyResult a = grasping::evaluatePoseUncertainty(p, g, robot->data(), noisy);
+    const grasping::PoseUncertaintyResult b = grasping::evaluatePoseUncertainty(p, g, robot->data(), noisy);
+    EXPECT_EQ(a.samples, 30u);
+    EXPECT_EQ(a.forceClosure, b.forceClosure);
+    EXPECT_EQ(a.averageQuality, b.averageQuality);
+    EXPECT_LE(a.forceClosure + a.openHandCollisions, 30u);
+    EXPECT_LT(a.forceClosureRate, 1.0);
+    EXPECT_LE(a.averageQuality, a.averageForceClosureQuality + 1e-12);
+    noisy.position = -1.0;
+    EXPECT_THROW(grasping::evaluatePoseUncertainty(p, g, robot->data(), noisy), simox::Exception);
 }

@@ -12,5 +12,6 @@ target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/surface_normal_approach.cpp
   ${CMAKE_CURRENT_LIST_DIR}/grasp_planner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/outward_normals.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/grasp_set_file.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/grasp_set_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/grasp_pose_uncertainty.cpp)
 target_link_libraries(simox-core PRIVATE Qhull::qhull_r)
