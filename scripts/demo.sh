@@ -16,3 +16,9 @@ echo
 echo "== the pipeline: the demo scene, grasps for the cup, IK, a motion, files and pictures =="
 mkdir -p "$root/out"
 "$simox" demo --scene "$root/data/scenes/demo_scene.xml" --out "$root/out"
+if [[ -d "$root/../shared/data/simox/robots/ArmarIII" ]]; then
+  echo
+  echo "== the same pipeline on ArmarIII in the kitchen (shared data) =="
+  "$simox" demo --armar --data-path "$root/../shared/data/simox" --out "$root/out/armar" 2>&1 |
+    grep -v "Coin read error\|Occurred at line\|simage library" || true
+fi

@@ -199,3 +199,21 @@ TEST(SimoxDemo, TheSameSeedGivesTheSameTrajectory)
     ASSERT_EQ(run.status, 0) << run.err;
     EXPECT_EQ(readFile(again / "demo_trajectory.xml"), readFile(demo.out / "demo_trajectory.xml"));
 }
+
+TEST(SimoxDemo, TheSamePipelineRunsOnArmarIIIInTheKitchen)
+{
+    SIMOX_REQUIRE_SHARED("data/simox/robots/ArmarIII/ArmarIII.xml");
+    SIMOX_REQUIRE_SHARED("data/simox/environment/KIT_kitchen_sideboard.wrl");
+    const fs::path out = scratch("armar");
+    const simox::test::ToolRun run = simox::test::runCommand(
+        std::string(SIMOX_TOOL) + " demo --armar --no-pictures --json --data-path " +
+            simox::test::sharedPath("data/simox").string() + " --out " + out.string(),
+        out);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const json summary = json::parse(run.out.substr(run.out.find("\n{") + 1));
+    EXPECT_GE(summary.at("path").at("states").get<int>(), 2);
+    VirtualRobot::ScenePtr scene = VirtualRobot::SceneIO::loadScene((out / "demo_trajectory.xml").string());
+    ASSERT_TRUE(scene->hasTrajectory("DemoToGrasp"));
+    EXPECT_EQ(scene->getTrajectory("DemoToGrasp")->getRobotNodeSet()->getName(), "TorsoLeftArm");
+    ASSERT_TRUE(scene->getManipulationObject("Vitalis")->getGraspSet("DemoPlannedGrasps"));
+}

@@ -32,6 +32,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include <VirtualRobot/Grasping/Grasp.h>
 #include <VirtualRobot/Grasping/GraspSet.h>
@@ -60,7 +62,7 @@ namespace
 
 constexpr const char* kHelp = R"(usage: simox demo [--scene FILE] [--rns NAME] [--eef NAME] [--object NAME]
                   [--seed N] [--grasps N] [--time-limit S] [--out DIR] [--no-pictures]
-                  [--summary-only] [--json] [--data-path DIR] [--config FILE]
+                  [--summary-only] [--armar] [--json] [--data-path DIR] [--config FILE]
 
 The main job, the toolkit's whole pipeline on the demo scene (default: scenes/demo_scene.xml of
 the project's data, which an install keeps in PREFIX/share/simox):
@@ -75,7 +77,9 @@ the project's data, which an install keeps in PREFIX/share/simox):
      planned grasp set), demo.png (the scene, the TCP path, ghost poses and the hand at the
      grasp), demo_grasps.png (the object with the planned grasps).
 Progress on stderr; a summary with each stage's time on stdout (--json: as JSON). The same seed
-gives the same grasps and the same trajectory. --summary-only stops after stage 1.
+gives the same grasps and the same trajectory. --summary-only stops after stage 1. --armar runs
+the same pipeline on ArmarIII in the kitchen of the manual's GraspRrt example (the shared Simox
+data: a data path or ../shared/data/simox), grasping the cereal box with the left hand.
 )";
 
 void printPose(const std::string& label, const Eigen::Matrix4f& m)
@@ -166,6 +170,53 @@ void renderPicture(const visualization::DrawList& content, const Eigen::AlignedB
     visualization::writePng(file.string(), backend->render(content, camera, renderOptions));
 }
 
+/// The shared Simox data (robots/ArmarIII/ArmarIII.xml): a data path, else ../shared/data/simox
+/// from the working folder (the repository's root when `make demo` runs).
+std::filesystem::path sharedSimoxData()
+{
+    std::string viaDataPath = "robots/ArmarIII/ArmarIII.xml";
+    if (VirtualRobot::RuntimeEnvironment::getDataFileAbsolute(viaDataPath))
+        return std::filesystem::path(viaDataPath).parent_path().parent_path().parent_path();
+    const std::filesystem::path beside = std::filesystem::absolute("../shared/data/simox");
+    if (std::filesystem::exists(beside / "robots/ArmarIII/ArmarIII.xml"))
+        return beside;
+    throw UsageError("demo --armar: needs the shared Simox data (robots/ArmarIII/ArmarIII.xml) "
+                     "in a data path (--data-path DIR) or in ../shared/data/simox");
+}
+
+/// The manual's chapter-6 setting (the GraspRrt example's kitchen): ArmarIII at the sideboard
+/// with the cereal box (Vitalis) to grasp and a can beside it, written as a scene file.
+std::string writeArmarScene(const std::filesystem::path& data, const std::filesystem::path& out)
+{
+    const std::string d = data.string();
+    std::ostringstream xml;
+    xml << R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- Written by simox demo --armar after ../shared/data/simox/scenes/examples/GraspRrt/planning.xml -->
+<Scene name="ArmarIIIKitchen">
+  <Robot name="Armar-III">
+    <File>)" << d << R"(/robots/ArmarIII/ArmarIII.xml</File>
+    <GlobalPose><Transform><Translation x="-6115.0" y="3580.0" z="0"/></Transform></GlobalPose>
+  </Robot>
+  <Obstacle name="Sideboard">
+    <Visualization><File type="inventor">)" << d << R"(/environment/KIT_kitchen_sideboard.wrl</File><UseAsCollisionModel/></Visualization>
+  </Obstacle>
+  <Obstacle name="Can">
+    <Visualization><File type="inventor">)" << d << R"(/objects/iv/can_online.wrl</File><UseAsCollisionModel/></Visualization>
+    <GlobalPose><Transform><Translation x="-6170" y="4200" z="930"/></Transform></GlobalPose>
+  </Obstacle>
+  <ManipulationObject name="Vitalis">
+    <Visualization><File type="inventor">)" << d << R"(/objects/iv/vitalis.iv</File><UseAsCollisionModel/></Visualization>
+    <GlobalPose><Transform><Translation x="-6025" y="4150" z="1025"/>
+      <rollpitchyaw units="degree" roll="90" pitch="0" yaw="90"/></Transform></GlobalPose>
+  </ManipulationObject>
+</Scene>
+)";
+    std::filesystem::create_directories(out);
+    const std::filesystem::path file = out / "armar_scene.xml";
+    std::ofstream(file) << xml.str();
+    return file.string();
+}
+
 int runPipeline(const std::string& sceneFile, const DemoSettings& settings,
                 const CommonOptions& options)
 {
@@ -238,10 +289,16 @@ int runPipeline(const std::string& sceneFile, const DemoSettings& settings,
     std::stable_sort(byQuality.begin(), byQuality.end(),
                      [](const VirtualRobot::GraspPtr& a, const VirtualRobot::GraspPtr& b)
                      { return a->getQuality() > b->getQuality(); });
-    const std::string ikName =
-        config.backend("ik-solver").empty() ? "jacobian" : config.backend("ik-solver");
+    // The config's IK solver; else lm (restarts, 100 % on ArmarIII's arm and torso in
+    // bench_kinematics) when the plugin is there, else the built-in GenericIK.
+    const std::string ikName = !config.backend("ik-solver").empty() ? config.backend("ik-solver")
+                               : registry.contains("ik-solver", "lm") ? "lm"
+                                                                      : "jacobian";
     std::shared_ptr<const ik::IkSolverPlugin> solver =
         plugin::createConfigured<ik::IkSolverPlugin>(registry, config, ikName);
+    // A goal must be valid as the planner sees states: bounds, the world's pairs.
+    const auto validGoal = std::make_shared<planning::FunctionValidityChecker>(
+        [&setup](const planning::State& q) { return setup.information->isValid(q); });
     VirtualRobot::GraspPtr chosen;
     planning::State goal;
     planning::Rng rng(settings.seed);
@@ -253,12 +310,7 @@ int runPipeline(const std::string& sceneFile, const DemoSettings& settings,
         planning::IkGoalSampler sampler(
             solver, robot->modelPtr(), robot->data(), setup.joints, set->getTCP()->getIndex(),
             {{grasp->getName(), math::fromMatrix4f(grasp->getTcpPoseGlobal(object->getGlobalPose()))}},
-            setup.information ? std::shared_ptr<const planning::StateValidityChecker>(
-                                    std::make_shared<planning::FunctionValidityChecker>(
-                                        [&setup](const planning::State& q)
-                                        { return setup.information->isValid(q); }))
-                              : nullptr,
-            samplerOptions);
+            validGoal, samplerOptions);
         while (sampler.canSample())
             if (auto q = sampler.sampleGoal(rng))
             {
@@ -279,36 +331,61 @@ int runPipeline(const std::string& sceneFile, const DemoSettings& settings,
     summary["stages_ms"]["ik"] = msSince(stage);
     summary["grasp"] = {{"name", chosen->getName()}, {"quality", chosen->getQuality()}};
 
-    // 4. The motion: BiRRT, shortcut, dense re-check.
+    // 4. The motion: BiRRT, shortcut, dense re-check at an eighth of the planner's step. Checks
+    // are discrete: when the path grazes an obstacle between the planner's checked states, plan
+    // again at half the step (docs/planning.md).
     stage = Clock::now();
-    simox::planning::BiRrt planner;
-    planner.setup(setup.information, {{"seed", static_cast<std::int64_t>(settings.seed)}});
-    const planning::PlannerResult result = planner.solve(
-        planning::ProblemDefinition::between(setup.information->space(), start, goal),
-        planning::TerminationCondition::afterSeconds(settings.timeLimit));
-    if (!result.status.solved())
-        throw simox::Exception("demo: no motion to the grasp: " + result.status.toString());
-    const double planMs = msSince(stage);
-    stage = Clock::now();
-    planning::ShortcutOptions shortcut;
-    shortcut.attempts = 100;
-    shortcut.seed = settings.seed;
-    planning::Path path = planning::shortcutPath(*setup.information, result.path, shortcut);
-    const double shortcutMs = msSince(stage);
-    const double dense = setup.information->recheckResolution() / 2.0;
-    if (const auto bad = planning::firstInvalidSegment(*setup.information, path, dense))
-        throw simox::Exception("demo: the path fails the dense re-check on segment " +
-                               std::to_string(*bad) + " (a bug)");
+    planning::PlannerResult result;
+    planning::Path path;
+    double planMs = 0.0, shortcutMs = 0.0, dense = 0.0;
+    const ScenePlanning* used = &setup;
+    ScenePlanning finer;
+    for (double resolution = planningOptions.resolution;; resolution /= 2.0)
+    {
+        if (resolution != planningOptions.resolution)
+        {
+            ScenePlanningOptions refined = planningOptions;
+            refined.resolution = resolution;
+            finer = makeScenePlanning(*scene, robot, set, checker, refined);
+            used = &finer;
+        }
+        simox::planning::BiRrt planner;
+        planner.setup(used->information, {{"seed", static_cast<std::int64_t>(settings.seed)}});
+        const auto planBegan = Clock::now();
+        result = planner.solve(
+            planning::ProblemDefinition::between(used->information->space(), start, goal),
+            planning::TerminationCondition::afterSeconds(settings.timeLimit));
+        if (!result.status.solved())
+            throw simox::Exception("demo: no motion to the grasp: " + result.status.toString());
+        planMs += msSince(planBegan);
+        const auto shortcutBegan = Clock::now();
+        planning::ShortcutOptions shortcut;
+        shortcut.attempts = 100;
+        shortcut.seed = settings.seed;
+        path = planning::shortcutPath(*used->information, result.path, shortcut);
+        shortcutMs += msSince(shortcutBegan);
+        dense = used->information->recheckResolution() / 2.0;
+        const auto bad = planning::firstInvalidSegment(*used->information, path, dense);
+        if (!bad)
+            break;
+        if (resolution < planningOptions.resolution / 8.0)
+            throw simox::Exception("demo: the path still grazes an obstacle at a step of " +
+                                   std::to_string(resolution) + " rad");
+        progress("the path grazes an obstacle between checked states (segment " +
+                 std::to_string(*bad) + "); planning again at a step of " +
+                 std::to_string(resolution / 2.0) + " rad");
+    }
     progress("motion: " + std::to_string(result.path.size()) + " states (" +
-             std::to_string(planning::pathLength(setup.information->space(), result.path)) +
+             std::to_string(planning::pathLength(used->information->space(), result.path)) +
              " rad), shortcut to " + std::to_string(path.size()) + " (" +
-             std::to_string(planning::pathLength(setup.information->space(), path)) + " rad)");
+             std::to_string(planning::pathLength(used->information->space(), path)) + " rad)");
     summary["stages_ms"]["plan"] = planMs;
     summary["stages_ms"]["shortcut"] = shortcutMs;
-    summary["path"] = {{"states_raw", result.path.size()},
+    summary["path"] = {{"resolution", used->information->resolution()},
+                       {"states_raw", result.path.size()},
                        {"states", path.size()},
-                       {"length_raw", planning::pathLength(setup.information->space(), result.path)},
-                       {"length", planning::pathLength(setup.information->space(), path)},
+                       {"length_raw", planning::pathLength(used->information->space(), result.path)},
+                       {"length", planning::pathLength(used->information->space(), path)},
                        {"states_checked", result.stats.statesChecked},
                        {"dense_recheck_step", dense}};
 
@@ -398,6 +475,8 @@ int runDemo(int argc, char** argv)
     std::string sceneFile;
     DemoSettings settings;
     bool summaryOnly = false;
+    bool armar = false;
+    bool graspsGiven = false;
     for (std::size_t i = 0; i < options.rest.size(); ++i)
     {
         const std::string& a = options.rest[i];
@@ -427,7 +506,10 @@ int runDemo(int argc, char** argv)
         else if (a == "--seed")
             settings.seed = static_cast<std::uint64_t>(count("a seed", 0, 1e15));
         else if (a == "--grasps")
+        {
             settings.grasps = static_cast<int>(count("a count", 1, 1000));
+            graspsGiven = true;
+        }
         else if (a == "--time-limit")
         {
             settings.timeLimit = parseFiniteNumber(a, value("seconds"));
@@ -440,8 +522,22 @@ int runDemo(int argc, char** argv)
             settings.pictures = false;
         else if (a == "--summary-only")
             summaryOnly = true;
+        else if (a == "--armar")
+            armar = true;
         else
             throw UsageError("demo: unexpected argument '" + a + "'");
+    }
+    if (armar)
+    {
+        // ArmarIII's left arm and torso, the left hand, the cereal box.
+        sceneFile = writeArmarScene(sharedSimoxData(), settings.out);
+        settings.rns = "TorsoLeftArm";
+        settings.eef = "Hand L";
+        settings.object = "Vitalis";
+        // Most grasps of the box face away from the robot: plan more to find reachable ones.
+        if (!graspsGiven)
+            settings.grasps = 30;
+        progress("ArmarIII scene written to " + sceneFile);
     }
     const std::string rnsName = settings.rns;
     if (sceneFile.empty())
