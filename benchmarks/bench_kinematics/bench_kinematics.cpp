@@ -195,6 +195,54 @@ nlohmann::json armarGenericIk(const std::string& file, std::size_t count)
     return stats.toJson();
 }
 
+#ifdef SIMOX_HAVE_IK_LM
+// The lm plugin with random restarts on the same ArmarIII targets as armarGenericIk (FK of random
+// configurations of TorsoRightArm, 1 mm / 0.01 rad, from the initial configuration): the IK
+// that IK-RRT's goal sampling needs on an arm without a closed form. Verified by FK here again.
+nlohmann::json armarLmIk(const std::string& file, std::size_t count)
+{
+    const auto model = VirtualRobot::RobotIO::loadRobotModel(file);
+    const simox::model::NodeSetSpec* set = model->findNodeSet("TorsoRightArm");
+    const kin::JointGroup group(*model, set->nodes);
+    const simox::model::RobotData initial(*model);
+    std::mt19937_64 random(7); // the targets of armarGenericIk
+    const simox::ik::LmIkSolver solver;
+    IkStats stats;
+    for (std::size_t k = 0; k < count; ++k)
+    {
+        Eigen::VectorXd q(group.size());
+        for (Eigen::Index j = 0; j < q.size(); ++j)
+            q[j] = group.lo[j] + (group.hi[j] - group.lo[j]) * (static_cast<double>(random() >> 11) * 0x1.0p-53);
+        simox::model::RobotData at = initial;
+        group.setValues(*model, at, q);
+        const simox::Pose target = at.globalPose(set->tcp);
+        simox::ik::IkProblem problem = simox::ik::makeIkProblem(*model, initial, *set, target);
+        problem.positionTolerance = 1.0;
+        problem.orientationTolerance = 0.01;
+        problem.maxRestarts = 100;
+        problem.maxIterations = 500 * 101;
+        problem.timeBudgetUs = 5000.0;
+        problem.randomSeed = k;
+        const double cpu0 = threadCpuMicroseconds();
+        const auto t0 = Clock::now();
+        const simox::ik::IkResult r = solver.solve(problem);
+        stats.timesUs.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        stats.cpuUs.push_back(threadCpuMicroseconds() - cpu0);
+        ++stats.total;
+        if (!r.success)
+            continue;
+        simox::model::RobotData check = initial;
+        check.enforceJointLimits = false;
+        group.setValues(*model, check, r.q);
+        const simox::Pose& tcp = check.globalPose(set->tcp);
+        if ((tcp.translation() - target.translation()).norm() < 1.0 &&
+            kin::rotationAngle(tcp.linear(), target.linear()) < 0.01 && withinLimits(r.q, group.lo, group.hi))
+            ++stats.solved;
+    }
+    return stats.toJson();
+}
+#endif
+
 // The facade GenericIKSolver (eSVDDamped, step 0.3, <= 500 steps) under the bench's rule: one attempt
 // from the given seed, 0.1 mm / 1e-3 rad, success verified by FK here again.
 nlohmann::json facadeGenericIk(const std::shared_ptr<const simox::model::RobotModel>& model, const std::string& rns,
@@ -252,6 +300,9 @@ void printTable(const nlohmann::json& out)
     if (out.contains("kdl") && out["kdl"].contains("ik"))
         for (const auto& [name, s] : out["kdl"]["ik"].items())
             ikRow("kdl " + name, s);
+    for (const char* key : {"armar_generic_ik", "armar_lm_restarts"})
+        if (out.contains(key))
+            ikRow(key, out[key]);
 }
 
 } // namespace
@@ -489,7 +540,12 @@ int main(int argc, char** argv)
             });
         }
         if (armarIkQueries > 0 && arm)
+        {
             out["armar_generic_ik"] = armarGenericIk(armarFile, armarIkQueries);
+#ifdef SIMOX_HAVE_IK_LM
+            out["armar_lm_restarts"] = armarLmIk(armarFile, armarIkQueries);
+#endif
+        }
         std::vector<double> loadMs;
         for (int run = 0; run < 5; ++run)
         {
