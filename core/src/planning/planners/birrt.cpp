@@ -92,15 +92,8 @@ PlannerResult BiRrt::doSolve(const ProblemDefinition& problem, Termination& term
     rrt::Tree* other = goalTree_.get();
     for (std::uint64_t iteration = 0;; ++iteration)
     {
-        if (termination.shouldStop(iteration) ||
-            (maxIterations_ != 0 && iteration >= maxIterations_))
-        {
-            result.status = {Code::Timeout, termination.reason().empty()
-                                                ? "iteration limit (max_iterations) reached"
-                                                : termination.reason()};
-            result.stats.iterations = iteration;
+        if (rrt::stopRequested(termination, iteration, maxIterations_, result))
             break;
-        }
         if (sampler)
         {
             if (goalTree_->empty() && !sampler->canSample())

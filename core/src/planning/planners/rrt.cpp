@@ -39,15 +39,8 @@ PlannerResult Rrt::doSolve(const ProblemDefinition& problem, Termination& termin
     PlannerResult result;
     for (std::uint64_t iteration = 0;; ++iteration)
     {
-        if (termination.shouldStop(iteration) ||
-            (maxIterations_ != 0 && iteration >= maxIterations_))
-        {
-            result.status = {Code::Timeout, termination.reason().empty()
-                                                ? "iteration limit (max_iterations) reached"
-                                                : termination.reason()};
-            result.stats.iterations = iteration;
+        if (rrt::stopRequested(termination, iteration, maxIterations_, result))
             break;
-        }
         const bool towardsGoal = goalState && uniformUnit(rng) < goalBias_;
         const State target = towardsGoal ? goalState->state() : space().sampleUniform(rng);
         const long near = tree_->nearest(target);

@@ -9,6 +9,18 @@
 namespace simox::planning::rrt
 {
 
+bool stopRequested(Termination& termination, std::uint64_t iteration,
+                   std::uint64_t maxIterations, PlannerResult& result)
+{
+    const bool overLimit = maxIterations != 0 && iteration >= maxIterations;
+    if (!overLimit && !termination.shouldStop(iteration))
+        return false;
+    result.status = {PlannerStatus::Code::Timeout,
+                     overLimit ? "iteration limit (max_iterations) reached" : termination.reason()};
+    result.stats.iterations = iteration;
+    return true;
+}
+
 GrowMode growModeFromName(const std::string& name, const std::string& parameter)
 {
     if (name == "extend")

@@ -2,6 +2,7 @@
 // The tree of the RRT planners and the ways it grows towards a target (Simox's extend, connect
 // and connect-complete). Internal to the built-in planners.
 
+#include <simox/planning/planner.hpp>
 #include <simox/planning/planner_data.hpp>
 #include <simox/planning/space_information.hpp>
 
@@ -78,6 +79,11 @@ class Tree
 /// previous one. Motions are checked by the space information's motion validator.
 Growth grow(const SpaceInformation& si, CheckCounter& counter, Tree& tree, long from,
             const State& target, GrowMode mode, double stepSize);
+
+/// Whether the search ends before iteration `iteration`: the termination condition or the
+/// planner's own max_iterations (0: none). When it does, `result` says why (a Timeout).
+bool stopRequested(Termination& termination, std::uint64_t iteration,
+                   std::uint64_t maxIterations, PlannerResult& result);
 
 /// A path through one or two trees, with the tree node of each state.
 struct TreePath
