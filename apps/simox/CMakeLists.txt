@@ -1,10 +1,9 @@
 # The `simox` command line tool: one file per command in commands/, listed in main.cpp's table.
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB SIMOX_TOOL_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-# What several commands share (support/): e.g. a scene made ready for planning.
-file(GLOB SIMOX_TOOL_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_executable(simox main.cpp ${SIMOX_TOOL_COMMANDS} ${SIMOX_TOOL_SUPPORT} ${SIMOX_SANITIZER_DEFAULTS})
-target_include_directories(simox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
+# What the commands share with the viewer (a scene made ready for planning, ...) is in apps/common.
+add_executable(simox main.cpp ${SIMOX_TOOL_COMMANDS} ${SIMOX_SANITIZER_DEFAULTS})
+target_include_directories(simox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The demo's data: an installed tool reads PREFIX/share/simox (installed below), found beside its
 # executable; only the build tree's executable (in SIMOX_TOOL_BUILD_BIN_DIR) reads the sources'.
 target_compile_definitions(simox PRIVATE SIMOX_TOOL_PROJECT_DATA_DIR="${SIMOX_PROJECT_DATA_DIR}"

@@ -1,7 +1,8 @@
 #pragma once
 // A scene made ready for planning one robot's node set: the collision world (the robot moves,
 // the rest stands at its poses), the pairs that can change, the validity checker and the space
-// information. Shared by `simox plan` and `simox demo` so both check the same pairs.
+// information. Shared by `simox plan`, `simox demo` and the viewer's planning panel so all check
+// the same pairs.
 
 #include <VirtualRobot/VirtualRobot.h>
 
