@@ -161,9 +161,10 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(OmplPlanner, CountsEveryCheckItMakesInTheStatistics)
 {
     SKIP_WITHOUT_OMPL();
-    // Every call of the checker during solve() is the planner's (counted) or the base class's
-    // final re-check (not counted), which checks the returned path densely at a quarter of the
-    // resolution, as simox::planning::firstInvalidSegment does.
+    // Every call of the checker during solve() is the planner's, counted: its own re-check of the
+    // returned path through the base class's firstFailingSegment included, which the base class's
+    // final re-check then does not repeat. The re-check's states are the path's at a quarter of
+    // the resolution, as simox::planning::firstInvalidSegment checks them.
     auto calls = std::make_shared<std::atomic<std::size_t>>(0);
     auto space = std::make_shared<simox::planning::StateSpace>(Eigen::Vector2d(0, 0),
                                                                Eigen::Vector2d(10, 10));
@@ -185,7 +186,8 @@ TEST(OmplPlanner, CountsEveryCheckItMakesInTheStatistics)
         simox::planning::CheckCounter recheck;
         ASSERT_FALSE(simox::planning::firstInvalidSegment(*si, result.path,
                                                           si->resolution() / 4.0, &recheck));
-        EXPECT_EQ(during, result.stats.statesChecked + recheck.states) << algorithm;
+        EXPECT_EQ(during, result.stats.statesChecked) << algorithm;
+        EXPECT_GT(result.stats.statesChecked, recheck.states) << algorithm;
     }
 }
 

@@ -77,6 +77,7 @@ PlannerResult Planner::checkedSolve(const ProblemDefinition& problem,
 {
     using Code = PlannerStatus::Code;
     counter_ = {};
+    verified_.clear();
     if (!si_)
         return {{Code::NotSetUp, "call setup() first"}, {}, {}};
     if (!problem.goal)
@@ -133,7 +134,10 @@ PlannerResult Planner::checkedSolve(const ProblemDefinition& problem,
 
 std::optional<std::size_t> Planner::firstFailingSegment(const std::vector<State>& path)
 {
-    return planning::firstInvalidSegment(*si_, path, recheckResolution(), &counter_);
+    const auto failing = planning::firstInvalidSegment(*si_, path, recheckResolution(), &counter_);
+    if (!failing)
+        verified_ = path;
+    return failing;
 }
 
 std::string Planner::verifyPath(const ProblemDefinition& problem,
@@ -146,7 +150,10 @@ std::string Planner::verifyPath(const ProblemDefinition& problem,
     for (std::size_t i = 0; i < path.size(); ++i)
         if (path[i].size() != space().dimension() || !space().satisfiesBounds(path[i]))
             return "state " + std::to_string(i) + " is out of bounds";
-    if (const auto segment = planning::firstInvalidSegment(*si_, path, recheckResolution()))
+    const bool checkedAlready = path == verified_;
+    if (const auto segment = checkedAlready ? std::nullopt
+                                            : planning::firstInvalidSegment(*si_, path,
+                                                                            recheckResolution()))
         return "an invalid state on segment " + std::to_string(*segment) + " of " +
                std::to_string(path.size() - 1);
     if (!problem.goal->isSatisfied(path.back()))

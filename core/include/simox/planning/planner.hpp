@@ -133,6 +133,9 @@ class SIMOX_CORE_EXPORT Planner : public plugin::Parameterized<Planner>
 
     SpaceInformationPtr si_;
     CheckCounter counter_;
+    /// The last path firstFailingSegment() found valid: the final re-check need not walk it again
+    /// (it is the same check, made by this class).
+    std::vector<State> verified_;
 };
 
 } // namespace simox::planning

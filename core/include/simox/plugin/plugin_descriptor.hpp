@@ -16,7 +16,8 @@ namespace simox::plugin
 /// plugin whose descriptor carries a different value. Bump it whenever one of those changes.
 /// 2: the interfaces derive from plugin::Parameterized (declared parameters).
 /// 3: planners work on a SpaceInformation and a ProblemDefinition (goals, termination, stats).
-constexpr std::uint32_t kPluginAbiVersion = 3;
+/// 4: Planner remembers the path its re-check helper passed.
+constexpr std::uint32_t kPluginAbiVersion = 4;
 
 /// The name of the one symbol a plugin library exports (read with boost::dll).
 constexpr const char* kDescriptorSymbol = "simox_plugin_descriptor";
