@@ -1,5 +1,6 @@
 // The manual's chapter 4 (Saba) as tests: 4.1 BiRrt on ArmarIII's left arm around an obstacle,
-// 4.2 IK-RRT to a grasp of the water bottle with the right arm and torso, 4.2.6 shortcutting.
+// 4.2 IK-RRT to a grasp of the water bottle with the right arm and torso, 4.2.6 shortcutting,
+// 4.3 GraspRrt to a grasp of the cereal box with the left arm and torso.
 // Every solution is re-checked here through the CSpace at the planners' re-check step.
 #include "manual_test_support.hpp"
 
@@ -8,9 +9,13 @@
 #include <MotionPlanning/CSpace/CSpaceTree.h>
 #include <MotionPlanning/Planner/BiRrt.h>
 #include <MotionPlanning/Planner/GraspIkRrt.h>
+#include <MotionPlanning/Planner/GraspRrt.h>
 #include <MotionPlanning/PostProcessing/ShortcutProcessor.h>
 #include <MotionPlanning/Saba.h>
+#include <GraspPlanning/GraspQuality/GraspQualityMeasureWrenchSpace.h>
 #include <VirtualRobot/CollisionDetection/CDManager.h>
+#include <VirtualRobot/CollisionDetection/CollisionModel.h>
+#include <VirtualRobot/EndEffector/EndEffector.h>
 #include <VirtualRobot/Grasping/Grasp.h>
 #include <VirtualRobot/Grasping/GraspSet.h>
 #include <VirtualRobot/IK/GenericIKSolver.h>
@@ -200,4 +205,117 @@ TEST(ManualSaba, GraspIkRrtPlansToAGraspOfTheWaterBottle) // 4.2
     Saba::CSpacePathPtr smoothed = postProcessing->optimize(100);
     EXPECT_LE(smoothed->getLength(), solution->getLength() + 1e-4f);
     expectValidDensely(cspace, smoothed);
+}
+
+TEST(ManualSaba, GraspRrtPlansAGraspOfTheCerealBox) // 4.3
+{
+    SIMOX_REQUIRE_SHARED(kArmar);
+    SIMOX_REQUIRE_SHARED("data/simox/objects/Vitalis.xml");
+    RobotPtr robot = RobotIO::loadRobot(manual_test::sharedSimox("robots/ArmarIII/ArmarIII.xml"));
+    ManipulationObjectPtr targetObject =
+        ObjectIO::loadManipulationObject(manual_test::sharedSimox("objects/Vitalis.xml"));
+    ASSERT_TRUE(targetObject && targetObject->getCollisionModel());
+    RobotNodeSetPtr rns = robot->getRobotNodeSet("TorsoLeftArm");
+    EndEffectorPtr eef = robot->getEndEffector("Hand L");
+    ASSERT_TRUE(rns && eef);
+    eef->openActors();
+
+    // The box in front of the robot: at a known configuration its thinnest side faces the GCP
+    // along the GCP's z-axis (the hand's approach direction), 40 mm away.
+    Eigen::VectorXf reachable = Eigen::VectorXf::Zero(rns->getSize());
+    reachable << 0.07f, 0.09f, -0.02f, -0.2f, -0.19f, 0.34f, -0.25f, -0.015f, 0.21f, -0.05f;
+    rns->setJointValues(reachable);
+    const Eigen::Matrix4f gcp = eef->getGCP()->getGlobalPose();
+    const auto& vertices = targetObject->getCollisionModel()->getTriMeshModel()->vertices;
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;
+    for (const Eigen::Vector3f& v : vertices)
+    {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    const Eigen::Vector3f extent = hi - lo;
+    int thin = 0;
+    extent.minCoeff(&thin);
+    // The object's thin axis along the GCP's z-axis, its longest across the fingers' plane.
+    Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();
+    axes.col(thin).swap(axes.col(2));
+    if (axes.determinant() < 0)
+        axes.col(0) *= -1.0f;
+    Eigen::Matrix4f objectPose = Eigen::Matrix4f::Identity();
+    objectPose.block<3, 3>(0, 0) = gcp.block<3, 3>(0, 0) * axes.transpose();
+    const Eigen::Vector3f centre = 0.5f * (lo + hi);
+    const Eigen::Vector3f wanted =
+        gcp.block<3, 1>(0, 3) + gcp.block<3, 1>(0, 2) * (0.5f * extent[thin] + 40.0f);
+    objectPose.block<3, 1>(0, 3) = wanted - objectPose.block<3, 3>(0, 0) * centre;
+    targetObject->setGlobalPose(objectPose);
+    const Eigen::VectorXf start = Eigen::VectorXf::Zero(rns->getSize());
+    rns->setJointValues(start);
+
+    // The manual's 4.3: collision detection, the quality measure, the CSpace and the planner.
+    CDManagerPtr cdm(new CDManager());
+    cdm->addCollisionModel(robot->getRobotNodeSet("LeftArmColModel"));
+    cdm->addCollisionModel(robot->getRobotNodeSet("LeftHandColModel"));
+    cdm->addCollisionModel(robot->getRobotNodeSet("TorsoHeadColModel"));
+    cdm->addCollisionModel(targetObject);
+    GraspStudio::GraspQualityMeasureWrenchSpacePtr graspQuality(
+        new GraspStudio::GraspQualityMeasureWrenchSpace(targetObject));
+    graspQuality->calculateObjectProperties();
+    Saba::CSpaceSampledPtr cspace(new Saba::CSpaceSampled(robot, cdm, rns));
+    cspace->setSamplingSize(0.1f);
+    cspace->setSamplingSizeDCD(0.05f);
+    ASSERT_TRUE(cspace->isConfigValid(start));
+    Saba::GraspRrtPtr graspRrt(new Saba::GraspRrt(cspace, eef, targetObject, graspQuality));
+    EXPECT_FALSE(graspRrt->setGoal(start));
+    ASSERT_TRUE(graspRrt->setStart(start));
+    graspRrt->setMaxCycles(20000);
+
+    // Plan the motion (implicitly creates a reachable grasp).
+    const std::vector<float> before = robot->getRobotNodeSet("Robot")->getJointValues();
+    const bool planOK = graspRrt->plan(true);
+    ASSERT_TRUE(planOK) << graspRrt->getStatus().toString();
+    EXPECT_EQ(robot->getRobotNodeSet("Robot")->getJointValues(), before);
+    Saba::CSpacePathPtr solution = graspRrt->getSolution();
+    expectValidDensely(cspace, solution);
+    EXPECT_TRUE(solution->getPoint(0).isApprox(start));
+    EXPECT_GT(graspRrt->getNrOfGraspHypotheses(), 0u);
+
+    // The planned grasps: at least the solution's, each scored above the minimum or at least
+    // > 0, and the solution's one >= 0.01 with its contacts on the box.
+    std::vector<Saba::GraspRrt::GraspInfo, Eigen::aligned_allocator<Saba::GraspRrt::GraspInfo>>
+        vStoreGraspInfo;
+    graspRrt->getGraspInfoResult(vStoreGraspInfo);
+    ASSERT_FALSE(vStoreGraspInfo.empty());
+    for (const auto& info : vStoreGraspInfo)
+    {
+        EXPECT_GT(info.graspScore, 0.0f);
+        EXPECT_GE(info.contacts.size(), 3u);
+        EXPECT_GE(info.rrtNodeId, 0);
+    }
+    Saba::GraspRrt::GraspInfo chosen;
+    ASSERT_TRUE(graspRrt->getSolutionGrasp(chosen));
+    EXPECT_GE(chosen.graspScore, 0.01f);
+    EXPECT_LT(chosen.distanceToObject, 100.0f);
+
+    // Re-evaluated through the manual's calls: at the final configuration the TCP sees the
+    // object where the grasp info says, and closing the hand on the box is force closure.
+    rns->setJointValues(solution->getPoint(solution->getNrOfPoints() - 1));
+    const Eigen::Matrix4f objectInTcp =
+        eef->getTcp()->getGlobalPose().inverse() * targetObject->getGlobalPose();
+    EXPECT_TRUE(objectInTcp.isApprox(chosen.handToObjectTransform, 1e-3f));
+    const std::vector<EndEffector::ContactInfo> contacts = eef->closeActors(targetObject);
+    EXPECT_GE(contacts.size(), 3u);
+    graspQuality->setContactPoints(contacts);
+    const float quality = graspQuality->getGraspQuality();
+    EXPECT_TRUE(graspQuality->isGraspForceClosure()) << graspQuality->getReason();
+    EXPECT_GE(quality, 0.01f);
+    EXPECT_NEAR(quality, chosen.graspScore, 1e-3f);
+    eef->openActors();
+    rns->setJointValues(start);
+
+    // Shortcutting keeps the end (the grasp) and validity.
+    Saba::ShortcutProcessorPtr postProcessing(new Saba::ShortcutProcessor(solution, cspace));
+    Saba::CSpacePathPtr solutionOptimized = postProcessing->optimize(100);
+    EXPECT_TRUE(solutionOptimized->getPoint(solutionOptimized->getNrOfPoints() - 1)
+                    .isApprox(solution->getPoint(solution->getNrOfPoints() - 1)));
+    expectValidDensely(cspace, solutionOptimized);
 }

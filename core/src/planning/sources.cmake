@@ -11,6 +11,8 @@ target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/planners/rrt_tree.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planners/rrt.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planners/birrt.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planners/grasp_rrt.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/robot_grasp_evaluator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_state_space.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ik_goal_sampler.cpp
   ${CMAKE_CURRENT_LIST_DIR}/robot_state_validity_checker.cpp)

@@ -7,5 +7,6 @@ target_sources(simox-virtualrobot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/MotionPlanner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Rrt.cpp
   ${CMAKE_CURRENT_LIST_DIR}/GraspIkRrt.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/GraspRrt.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ShortcutProcessor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/RrtWorkspaceVisualization.cpp)
