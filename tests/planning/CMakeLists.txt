@@ -3,4 +3,4 @@
 # The engine alone: planners know nothing of robots.
 simox_add_test(test_planning ENGINE_ONLY
   SOURCES test_state_space.cpp test_motion_validator.cpp test_planners.cpp
-          test_path_shortcutting.cpp)
+          test_path_shortcutting.cpp test_grasp_rrt.cpp)
