@@ -92,7 +92,8 @@ TEST(GraspRrt, ReachesAForceClosureGraspBeyondThePassage)
     EXPECT_LE(toy->distanceToObject(result.path.back()), 0.15);
     for (std::size_t i = 0; i + 1 < result.path.size(); ++i)
         for (int k = 0; k <= 100; ++k)
-            ASSERT_TRUE(isFree(result.path[i] + (result.path[i + 1] - result.path[i]) * (k / 100.0)))
+            ASSERT_TRUE(
+                isFree(result.path[i] + (result.path[i + 1] - result.path[i]) * (k / 100.0)))
                 << "segment " << i;
     // Every graspable pose is kept, the ones without force closure too; exactly one accepted.
     ASSERT_FALSE(goal->grasps().empty());
