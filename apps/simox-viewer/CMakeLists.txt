@@ -18,6 +18,8 @@ add_library(simox-viewer-ui STATIC
   joint_panel.cpp
   eef_panel.cpp
   grasp_panel.cpp
+  planning_session.cpp
+  planning_panel.cpp
   main_window.cpp
   screenshot_run.cpp)
 set_target_properties(simox-viewer-ui PROPERTIES AUTOMOC ON)

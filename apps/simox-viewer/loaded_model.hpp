@@ -42,6 +42,8 @@ class LoadedModel
 
     ModelKind kind() const { return kind_; }
     const std::string& file() const { return file_; }
+    /// The scene of a scene file; null for a robot or object file.
+    const VirtualRobot::ScenePtr& scene() const { return scene_; }
     /// The scene's name, or the robot's or object's.
     std::string name() const;
 

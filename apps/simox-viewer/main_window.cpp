@@ -5,6 +5,7 @@
 #include "joint_panel.hpp"
 #include "loaded_model.hpp"
 #include "model_tree.hpp"
+#include "planning_panel.hpp"
 
 #include <simox/core/exception.hpp>
 #include <simox/plugins/osg/osg_scene_graph.hpp>
@@ -57,6 +58,8 @@ void MainWindow::createPanels()
     dock("End effector", eefPanel_, Qt::RightDockWidgetArea);
     graspPanel_ = new GraspPanel(this);
     dock("Grasps", graspPanel_, Qt::RightDockWidgetArea);
+    planningPanel_ = new PlanningPanel(this);
+    dock("Planning", planningPanel_, Qt::LeftDockWidgetArea);
 
     connect(tree_, &ModelTree::statusMessage, this, &MainWindow::showStatus);
     connect(jointPanel_, &JointPanel::jointValuesChanged, this, &MainWindow::refreshScene);
@@ -67,6 +70,14 @@ void MainWindow::createPanels()
                 refreshScene();
             });
     connect(eefPanel_, &EndEffectorPanel::statusMessage, this, &MainWindow::showStatus);
+    connect(planningPanel_, &PlanningPanel::jointValuesChanged, this,
+            [this]
+            {
+                jointPanel_->refreshFromRobots();
+                refreshScene();
+            });
+    connect(planningPanel_, &PlanningPanel::pathChanged, this, &MainWindow::refreshScene);
+    connect(planningPanel_, &PlanningPanel::statusMessage, this, &MainWindow::showStatus);
     connect(graspPanel_, &GraspPanel::selectionChanged, this,
             [this](int graspSet, bool showHand)
             {
@@ -161,6 +172,7 @@ void MainWindow::modelChanged()
     jointPanel_->setModel(model_.get());
     eefPanel_->setModel(model_.get());
     graspPanel_->setModel(model_.get(), settings_);
+    planningPanel_->setModel(model_.get());
     content_ = nullptr; // new items: rebuild
     refreshScene();
 }
@@ -175,6 +187,7 @@ void MainWindow::setSettings(const ViewSettings& settings)
 void MainWindow::refreshScene()
 {
     drawList_ = model_ ? model_->draw(settings_) : simox::visualization::DrawList{};
+    planningPanel_->drawPath(drawList_);
     tree_->refreshJointValues();
     if (content_ && simox::osgviz::updateTransforms(*content_, drawList_))
     {

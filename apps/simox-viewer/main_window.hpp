@@ -1,6 +1,6 @@
 #pragma once
 // The viewer's window: the OSG view in the middle, the model tree, joint sliders, end effector
-// and grasp panels around it, File and View menus.
+// grasp and planning panels around it, File and View menus.
 
 #include "view_settings.hpp"
 
@@ -30,6 +30,7 @@ class GraspPanel;
 class JointPanel;
 class LoadedModel;
 class ModelTree;
+class PlanningPanel;
 
 class MainWindow : public QMainWindow
 {
@@ -63,6 +64,7 @@ class MainWindow : public QMainWindow
     VirtualRobot::OSGViewerWidget& view() { return *view_; }
     JointPanel& jointPanel() { return *jointPanel_; }
     EndEffectorPanel& endEffectorPanel() { return *eefPanel_; }
+    PlanningPanel& planningPanel() { return *planningPanel_; }
     const simox::visualization::DrawList& drawList() const { return drawList_; }
     /// How often the scene graph was built from scratch (joint moves should not rebuild).
     int sceneRebuilds() const { return sceneRebuilds_; }
@@ -87,6 +89,7 @@ class MainWindow : public QMainWindow
     JointPanel* jointPanel_ = nullptr;
     EndEffectorPanel* eefPanel_ = nullptr;
     GraspPanel* graspPanel_ = nullptr;
+    PlanningPanel* planningPanel_ = nullptr;
     QAction* fullAction_ = nullptr;
     QAction* collisionAction_ = nullptr;
     QAction* collisionDataAction_ = nullptr;

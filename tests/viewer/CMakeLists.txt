@@ -8,3 +8,6 @@ target_compile_definitions(test_viewer_app PRIVATE SIMOX_VIEWER_EXECUTABLE="$<TA
 add_dependencies(test_viewer_app simox-viewer)
 
 simox_add_test(test_viewer_window SOURCES test_viewer_window.cpp test_viewer_options.cpp LIBS simox-viewer-ui)
+
+# The planning panel's logic (PlanningSession): needs no display.
+simox_add_test(test_planning_session SOURCES test_planning_session.cpp LIBS simox-viewer-ui)

@@ -1,11 +1,12 @@
 // The viewer's window driven like a user: load, move a slider, switch modes and frames, use
-// the end effector panel, grab the view. Runs under the HeadlessDisplay (Xvfb) when there is
+// the end effector and planning panels, grab the view. Runs under the HeadlessDisplay (Xvfb) when there is
 // no display.
 
 #include "eef_panel.hpp"
 #include "joint_panel.hpp"
 #include "loaded_model.hpp"
 #include "main_window.hpp"
+#include "planning_panel.hpp"
 
 #include <VirtualRobot/EndEffector/EndEffector.h>
 #include <VirtualRobot/Nodes/RobotNode.h>
@@ -227,6 +228,51 @@ TEST_F(ViewerWindowTest, BadFileKeepsThePreviousModel)
     EXPECT_THROW(window.openFile("no_such_file.xml"), simox::Exception);
     ASSERT_NE(window.model(), nullptr);
     EXPECT_EQ(window.model()->robots().at(0)->getType(), "DemoArm");
+}
+
+TEST_F(ViewerWindowTest, PlanningPanelPlansInTheSceneAndPlaysThePathOnTheSliders)
+{
+    MainWindow window;
+    window.openFile(std::string(SIMOX_PROJECT_DATA_DIR) + "/scenes/demo_scene.xml");
+    simox::viewer::PlanningPanel& panel = window.planningPanel();
+    auto* planners = panel.findChild<QComboBox*>("planning-planner");
+    auto* sets = panel.findChild<QComboBox*>("planning-set");
+    auto* start = panel.findChild<QComboBox*>("planning-start");
+    auto* goal = panel.findChild<QComboBox*>("planning-goal");
+    auto* playback = panel.findChild<QSlider*>("planning-playback");
+    ASSERT_TRUE(planners && sets && start && goal && playback);
+    ASSERT_GE(sets->findText("Arm"), 0);
+    sets->setCurrentIndex(sets->findText("Arm"));
+    ASSERT_NE(panel.session(), nullptr) << panel.statusText().toStdString();
+    EXPECT_GE(planners->findText("rrt"), 0);
+    EXPECT_EQ(planners->currentText(), "birrt");
+    EXPECT_EQ(start->currentText(), "home");
+    EXPECT_EQ(goal->currentText(), "ready");
+    // "ready" touches the table; the goal is the sliders' values, captured.
+    const VirtualRobot::RobotPtr robot = window.model()->robots().at(0);
+    const float goalValues[] = {-0.8f, 0.3f, 0.0f, 1.2f, 0.0f, 1.0f, 0.5f};
+    for (int i = 0; i < 7; ++i)
+        robot->setJointValue("Joint" + std::to_string(i + 1), goalValues[i]);
+    auto* captureGoal = panel.findChild<QPushButton*>("planning-capture-goal");
+    ASSERT_NE(captureGoal, nullptr);
+    captureGoal->click();
+    EXPECT_EQ(goal->currentText(), "captured slider values");
+    ASSERT_TRUE(window.jointPanel().selectNodeSet("DemoArm: Arm"));
+    const std::size_t linesBefore = window.drawList().lines.size();
+
+    ASSERT_TRUE(panel.startPlan()) << panel.statusText().toStdString();
+    panel.waitForPlan();
+    ASSERT_FALSE(panel.session()->path().empty()) << panel.statusText().toStdString();
+    EXPECT_TRUE(panel.statusText().contains("exact solution")) << panel.statusText().toStdString();
+    EXPECT_EQ(window.drawList().lines.size(), linesBefore + 1) << "the TCP trace is drawn";
+
+    // The end of the playback slider puts the robot (and its joint slider) at the goal:
+    // Joint2 = 0.3 rad of +-120 degrees is step 500 + 500 * 0.3 / (2 pi / 3) = 571.6.
+    playback->setValue(simox::viewer::PlanningPanel::kPlaybackSteps);
+    EXPECT_NEAR(robot->getRobotNode("Joint2")->getJointValue(), 0.3, 1e-4);
+    EXPECT_NEAR(window.jointPanel().sliderFor("Joint2")->value(), 572, 1);
+    playback->setValue(0);
+    EXPECT_NEAR(robot->getRobotNode("Joint2")->getJointValue(), 0.0, 1e-4);
 }
 
 } // namespace
