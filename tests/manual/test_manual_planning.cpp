@@ -4,6 +4,7 @@
 // Every solution is re-checked here through the CSpace at the planners' re-check step.
 #include "manual_test_support.hpp"
 
+#include <GraspPlanning/GraspQuality/GraspQualityMeasureWrenchSpace.h>
 #include <MotionPlanning/CSpace/CSpacePath.h>
 #include <MotionPlanning/CSpace/CSpaceSampled.h>
 #include <MotionPlanning/CSpace/CSpaceTree.h>
@@ -12,7 +13,6 @@
 #include <MotionPlanning/Planner/GraspRrt.h>
 #include <MotionPlanning/PostProcessing/ShortcutProcessor.h>
 #include <MotionPlanning/Saba.h>
-#include <GraspPlanning/GraspQuality/GraspQualityMeasureWrenchSpace.h>
 #include <VirtualRobot/CollisionDetection/CDManager.h>
 #include <VirtualRobot/CollisionDetection/CollisionModel.h>
 #include <VirtualRobot/EndEffector/EndEffector.h>
@@ -24,12 +24,15 @@
 #include <VirtualRobot/Obstacle.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/RobotNodeSet.h>
+#include <VirtualRobot/SceneObjectSet.h>
 #include <VirtualRobot/XML/ObjectIO.h>
 #include <VirtualRobot/XML/RobotIO.h>
 
 #include <simox/planning/path.hpp>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 using namespace VirtualRobot;
 
@@ -220,8 +223,9 @@ TEST(ManualSaba, GraspRrtPlansAGraspOfTheCerealBox) // 4.3
     ASSERT_TRUE(rns && eef);
     eef->openActors();
 
-    // The box in front of the robot: at a known configuration its thinnest side faces the GCP
-    // along the GCP's z-axis (the hand's approach direction), 40 mm away.
+    // The box in front of the robot: at a known configuration, 40 mm ahead of the GCP along its
+    // z-axis (the hand's approach direction), the box's thin side across the fingers (GCP x),
+    // its long side along GCP y.
     Eigen::VectorXf reachable = Eigen::VectorXf::Zero(rns->getSize());
     reachable << 0.07f, 0.09f, -0.02f, -0.2f, -0.19f, 0.34f, -0.25f, -0.015f, 0.21f, -0.05f;
     rns->setJointValues(reachable);
@@ -234,29 +238,41 @@ TEST(ManualSaba, GraspRrtPlansAGraspOfTheCerealBox) // 4.3
         hi = hi.cwiseMax(v);
     }
     const Eigen::Vector3f extent = hi - lo;
-    int thin = 0;
-    extent.minCoeff(&thin);
-    // The object's thin axis along the GCP's z-axis, its longest across the fingers' plane.
-    Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();
-    axes.col(thin).swap(axes.col(2));
+    int order[3] = {0, 1, 2}; // the object's axes: thin, middle, long
+    std::sort(order, order + 3, [&](int i, int j) { return extent[i] < extent[j]; });
+    Eigen::Matrix3f axes = Eigen::Matrix3f::Zero(); // column k: the object axis on GCP axis k
+    axes(order[0], 0) = 1.0f;
+    axes(order[2], 1) = 1.0f;
+    axes(order[1], 2) = 1.0f;
     if (axes.determinant() < 0)
         axes.col(0) *= -1.0f;
+    const float depth = extent[order[1]];
     Eigen::Matrix4f objectPose = Eigen::Matrix4f::Identity();
     objectPose.block<3, 3>(0, 0) = gcp.block<3, 3>(0, 0) * axes.transpose();
     const Eigen::Vector3f centre = 0.5f * (lo + hi);
     const Eigen::Vector3f wanted =
-        gcp.block<3, 1>(0, 3) + gcp.block<3, 1>(0, 2) * (0.5f * extent[thin] + 40.0f);
+        gcp.block<3, 1>(0, 3) + gcp.block<3, 1>(0, 2) * (0.5f * depth + 40.0f);
     objectPose.block<3, 1>(0, 3) = wanted - objectPose.block<3, 3>(0, 0) * centre;
     targetObject->setGlobalPose(objectPose);
     const Eigen::VectorXf start = Eigen::VectorXf::Zero(rns->getSize());
     rns->setJointValues(start);
 
+    // The environment: a board behind the box, 60 mm beyond its far side; the fingers close
+    // against it too (graspCollisionObjects).
+    ObstaclePtr board = Obstacle::createBox(300.0f, 300.0f, 20.0f);
+    Eigen::Matrix4f boardPose = gcp;
+    boardPose.block<3, 1>(0, 3) = wanted + gcp.block<3, 1>(0, 2) * (0.5f * depth + 60.0f + 10.0f);
+    board->setGlobalPose(boardPose);
+    SceneObjectSetPtr colModelEnv(new SceneObjectSet("Environment"));
+    colModelEnv->addSceneObject(board);
+
     // The manual's 4.3: collision detection, the quality measure, the CSpace and the planner.
     CDManagerPtr cdm(new CDManager());
-    cdm->addCollisionModel(robot->getRobotNodeSet("LeftArmColModel"));
-    cdm->addCollisionModel(robot->getRobotNodeSet("LeftHandColModel"));
+    cdm->addCollisionModel(robot->getRobotNodeSet("LeftArmColModel"));  // arm and
+    cdm->addCollisionModel(robot->getRobotNodeSet("LeftHandColModel")); // hand
     cdm->addCollisionModel(robot->getRobotNodeSet("TorsoHeadColModel"));
-    cdm->addCollisionModel(targetObject);
+    cdm->addCollisionModel(colModelEnv);  // environment
+    cdm->addCollisionModel(targetObject); // target object
     GraspStudio::GraspQualityMeasureWrenchSpacePtr graspQuality(
         new GraspStudio::GraspQualityMeasureWrenchSpace(targetObject));
     graspQuality->calculateObjectProperties();
@@ -264,7 +280,8 @@ TEST(ManualSaba, GraspRrtPlansAGraspOfTheCerealBox) // 4.3
     cspace->setSamplingSize(0.1f);
     cspace->setSamplingSizeDCD(0.05f);
     ASSERT_TRUE(cspace->isConfigValid(start));
-    Saba::GraspRrtPtr graspRrt(new Saba::GraspRrt(cspace, eef, targetObject, graspQuality));
+    Saba::GraspRrtPtr graspRrt(
+        new Saba::GraspRrt(cspace, eef, targetObject, graspQuality, colModelEnv));
     EXPECT_FALSE(graspRrt->setGoal(start));
     ASSERT_TRUE(graspRrt->setStart(start));
     graspRrt->setMaxCycles(20000);
@@ -302,7 +319,13 @@ TEST(ManualSaba, GraspRrtPlansAGraspOfTheCerealBox) // 4.3
     const Eigen::Matrix4f objectInTcp =
         eef->getTcp()->getGlobalPose().inverse() * targetObject->getGlobalPose();
     EXPECT_TRUE(objectInTcp.isApprox(chosen.handToObjectTransform, 1e-3f));
-    const std::vector<EndEffector::ContactInfo> contacts = eef->closeActors(targetObject);
+    // As the planner: the fingers close against the box and the environment; the box's
+    // contacts are rated.
+    std::vector<EndEffector::ContactInfo> contacts;
+    for (const EndEffector::ContactInfo& c :
+         eef->closeActors(std::vector<SceneObjectPtr>{targetObject, board}))
+        if (c.obstacle == targetObject)
+            contacts.push_back(c);
     EXPECT_GE(contacts.size(), 3u);
     graspQuality->setContactPoints(contacts);
     const float quality = graspQuality->getGraspQuality();
