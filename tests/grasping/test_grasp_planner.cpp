@@ -109,6 +109,12 @@ TEST_F(PlanOnABox, ASeedGivesTheSameGraspsOnOneThreadAndOnTwo)
     const grasping::GraspPlanResult two = p.plan(request, robot->data());
     ASSERT_EQ(one.grasps.size(), 4u);
     ASSERT_EQ(two.grasps.size(), 4u);
+    // The statistics count the attempts the grasps stand on, whatever the other thread did.
+    EXPECT_EQ(one.stats.generated, two.stats.generated);
+    EXPECT_EQ(one.stats.valid, 4u);
+    EXPECT_EQ(two.stats.valid, 4u);
+    EXPECT_EQ(one.stats.rejectedForceClosure, two.stats.rejectedForceClosure);
+    EXPECT_EQ(one.nextAttempt, two.nextAttempt);
     for (std::size_t i = 0; i < 4; ++i)
     {
         EXPECT_EQ(one.grasps[i].name, two.grasps[i].name);

@@ -173,9 +173,36 @@ GraspPlanResult GraspPlanner::plan(const GraspPlanRequest& request, const model:
     GraspPlanResult result;
     std::mutex mutex;
     std::map<std::size_t, Grasp> valid; // by attempt: the first ones are the result
+    std::map<std::size_t, std::pair<CandidateVerdict, double>> made; // verdict, ms by attempt
+    GraspPlannerStatistics running;      // what progress() sees while the threads work
     std::atomic<std::size_t> next{request.firstAttempt};
-    std::atomic<std::size_t> lastMade{request.firstAttempt};
     std::atomic<bool> stop{request.grasps == 0};
+    auto count = [](GraspPlannerStatistics& s, CandidateVerdict verdict, double ms)
+    {
+        ++s.generated;
+        s.evaluationMs += ms;
+        switch (verdict)
+        {
+        case CandidateVerdict::Valid:
+            ++s.valid;
+            break;
+        case CandidateVerdict::NoApproach:
+            ++s.rejectedNoApproach;
+            break;
+        case CandidateVerdict::Collision:
+            ++s.rejectedCollision;
+            break;
+        case CandidateVerdict::FewContacts:
+            ++s.rejectedContacts;
+            break;
+        case CandidateVerdict::NoForceClosure:
+            ++s.rejectedForceClosure;
+            break;
+        case CandidateVerdict::LowQuality:
+            ++s.rejectedQuality;
+            break;
+        }
+    };
     auto worker = [&]
     {
         model::RobotData data = start;
@@ -190,43 +217,21 @@ GraspPlanResult GraspPlanner::plan(const GraspPlanRequest& request, const model:
             data = start;
             GraspCandidate candidate = evaluate(request.seed, attempt, data, scratch);
             std::lock_guard<std::mutex> lock(mutex);
-            lastMade = std::max(lastMade.load(), attempt + 1);
-            GraspPlannerStatistics& s = result.stats;
-            ++s.generated;
-            s.evaluationMs += candidate.evaluationMs;
-            switch (candidate.verdict)
-            {
-            case CandidateVerdict::Valid:
-                ++s.valid;
+            made[attempt] = {candidate.verdict, candidate.evaluationMs};
+            count(running, candidate.verdict, candidate.evaluationMs);
+            if (candidate.verdict == CandidateVerdict::Valid)
                 valid.emplace(attempt, std::move(candidate.grasp));
-                break;
-            case CandidateVerdict::NoApproach:
-                ++s.rejectedNoApproach;
-                break;
-            case CandidateVerdict::Collision:
-                ++s.rejectedCollision;
-                break;
-            case CandidateVerdict::FewContacts:
-                ++s.rejectedContacts;
-                break;
-            case CandidateVerdict::NoForceClosure:
-                ++s.rejectedForceClosure;
-                break;
-            case CandidateVerdict::LowQuality:
-                ++s.rejectedQuality;
-                break;
-            }
             // Enough: every attempt below the ones still running is done, so the first
             // `grasps` valid ones by attempt are those a single thread would find.
-            if (s.valid >= request.grasps)
+            if (running.valid >= request.grasps)
                 stop = true;
             if (request.timeoutSeconds > 0.0 && msSince(began) > 1000.0 * request.timeoutSeconds)
             {
-                s.timedOut = true;
+                result.stats.timedOut = true;
                 stop = true;
             }
-            s.wallMs = msSince(began);
-            if (request.progress && !request.progress(s))
+            running.wallMs = msSince(began);
+            if (request.progress && !request.progress(running))
                 stop = true;
         }
     };
@@ -236,7 +241,7 @@ GraspPlanResult GraspPlanner::plan(const GraspPlanRequest& request, const model:
     worker();
     for (std::thread& t : pool)
         t.join();
-    result.nextAttempt = lastMade;
+    result.nextAttempt = made.empty() ? request.firstAttempt : made.rbegin()->first + 1;
     for (auto& [attempt, grasp] : valid)
     {
         if (result.grasps.size() == request.grasps)
@@ -246,6 +251,11 @@ GraspPlanResult GraspPlanner::plan(const GraspPlanRequest& request, const model:
         if (result.grasps.size() == request.grasps)
             result.nextAttempt = attempt + 1;
     }
+    // The statistics of the attempts the result stands on (those before nextAttempt), so they
+    // too are the same on any number of threads; later attempts other threads made are dropped.
+    for (const auto& [attempt, record] : made)
+        if (attempt < result.nextAttempt)
+            count(result.stats, record.first, record.second);
     result.stats.wallMs = msSince(began);
     return result;
 }
