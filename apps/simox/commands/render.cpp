@@ -11,6 +11,9 @@
 #include <VirtualRobot/Nodes/RobotNode.h>
 #include <VirtualRobot/RobotNodeSet.h>
 #include <VirtualRobot/Scene.h>
+#include <VirtualRobot/EndEffector/EndEffector.h>
+#include <VirtualRobot/Grasping/Grasp.h>
+#include <VirtualRobot/Grasping/GraspSet.h>
 #include <VirtualRobot/Trajectory.h>
 #include <VirtualRobot/XML/ObjectIO.h>
 #include <VirtualRobot/XML/RobotIO.h>
@@ -38,6 +41,7 @@ constexpr const char* kHelp = R"(usage: simox render FILE -o OUT.png [--set NODE
                     [--backend osg|coin] [--camera EX EY EZ CX CY CZ] [--width W] [--height H]
                     [--frames] [--data-path DIR] [--config FILE]
                     [--trajectory NAME [--ghosts N] [--tcp NODE]]
+                    [--grasps SET|all [--eef ROBOT.xml:EEF [--hands N] [--contacts [--mu MU]]]]
 
 Draws a robot, object, obstacle or scene file offscreen (no window, no X server needed with the
 osg backend) and writes a PNG (atomically). --set gives joint values (radians or mm; for a scene,
@@ -50,6 +54,10 @@ plugin (default: the config's [visualization] backend, else osg).
 points, with a sphere at each) and its robot as N translucent ghosts evenly spaced along it (first
 and last point included, the last one green; --ghosts, default 3; 0: the robot solid at the first
 point). --tcp: the traced node (default: the node set's TCP, else its last node).
+--grasps (an object file): the TCP frame of every grasp of the object's grasp set SET (or of all
+its sets). --eef: the end effector EEF of robot ROBOT.xml drawn at the first N grasps (--hands,
+default 3) in their preshapes; --contacts: the hand closed at each of them on the object, the
+contacts as red spheres and their friction cones (half-angle atan MU, default 0.35) in orange.
 )";
 
 /// --ghosts: a count in [0, 100].
@@ -125,6 +133,58 @@ void addSceneWithTrajectory(visualization::DrawList& content, const VirtualRobot
     visualization::addTcpTrace(content, model, robot->data(), joints, tcp, path, pathStyle);
 }
 
+/// The grasps of `object`'s set `setName` (or all sets): TCP frames; with `eefText`
+/// (ROBOT.xml:EEF) the hand at the first `hands` grasps, and with `contacts` the hand closed there
+/// on the object, its contacts and friction cones.
+void addGrasps(visualization::DrawList& content, const VirtualRobot::ManipulationObjectPtr& object,
+               const std::string& setName, const std::string& eefText, std::size_t hands,
+               bool contacts, double mu, const visualization::DrawOptions& drawOptions)
+{
+    std::vector<VirtualRobot::GraspSetPtr> sets;
+    for (const VirtualRobot::GraspSetPtr& set : object->getGraspSets())
+        if (setName == "all" || set->getName() == setName)
+            sets.push_back(set);
+    if (sets.empty())
+    {
+        std::string names;
+        for (const VirtualRobot::GraspSetPtr& set : object->getGraspSets())
+            names += (names.empty() ? "" : ", ") + set->getName();
+        throw UsageError("render: --grasps: object '" + object->getName() + "' has no grasp set '" +
+                         setName + "' (it has: " + (names.empty() ? std::string("none") : names) + ")");
+    }
+    const Eigen::Matrix4f objectPose = object->getGlobalPose();
+    for (const VirtualRobot::GraspSetPtr& set : sets)
+        visualization::addGraspFrames(content, *set, objectPose, 30.0);
+    if (eefText.empty())
+        return;
+    const auto colon = eefText.rfind(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == eefText.size())
+        throw UsageError("render: --eef expects ROBOT.xml:EEF, got '" + eefText + "'");
+    const VirtualRobot::RobotPtr robot = VirtualRobot::RobotIO::loadRobot(eefText.substr(0, colon));
+    const std::string eefName = eefText.substr(colon + 1);
+    const VirtualRobot::EndEffectorPtr eef = robot->getEndEffector(eefName);
+    if (!eef)
+        throw UsageError("render: --eef: robot '" + robot->getName() + "' has no end effector '" + eefName + "'");
+    std::size_t drawn = 0;
+    for (const VirtualRobot::GraspSetPtr& set : sets)
+        for (const VirtualRobot::GraspPtr& grasp : set->getGrasps())
+        {
+            if (drawn++ >= hands)
+                return;
+            visualization::addHandAtGrasp(content, *eef, *grasp, objectPose, drawOptions);
+            if (!contacts)
+                continue;
+            const VirtualRobot::RobotPtr hand = robot->clone();
+            const VirtualRobot::EndEffectorPtr closing = hand->getEndEffector(eefName);
+            if (!grasp->getPreshapeName().empty())
+                closing->setPreshape(grasp->getPreshapeName());
+            hand->setGlobalPoseForRobotNode(closing->getTcp(), grasp->getTcpPoseGlobal(objectPose));
+            const auto found = closing->closeActors(object);
+            visualization::addContacts(content, found, 4.0);
+            visualization::addFrictionCones(content, found, mu);
+        }
+}
+
 /// Sets `node` = `value` on the first of `robots` that has a joint of that name.
 void applyAssignment(const std::vector<VirtualRobot::RobotPtr>& robots, const std::string& node, double value)
 {
@@ -164,6 +224,10 @@ int runRender(int argc, char** argv)
     std::string trajectoryName;
     std::size_t ghosts = 3;
     std::string tcpName;
+    std::string graspSetName, eefText;
+    std::size_t hands = 3;
+    bool withContacts = false;
+    double mu = 0.35;
     const std::vector<std::string>& rest = options.rest;
     for (std::size_t i = 0; i < rest.size(); ++i)
     {
@@ -193,6 +257,20 @@ int runRender(int argc, char** argv)
             ghosts = parseGhostCount(value("a count"));
         else if (a == "--tcp")
             tcpName = value("a node name");
+        else if (a == "--grasps")
+            graspSetName = value("a grasp set name or all");
+        else if (a == "--eef")
+            eefText = value("ROBOT.xml:EEF");
+        else if (a == "--hands")
+            hands = parseGhostCount(value("a count"));
+        else if (a == "--contacts")
+            withContacts = true;
+        else if (a == "--mu")
+        {
+            mu = parseFiniteNumber(a, value("a friction coefficient"));
+            if (mu < 0.0)
+                throw UsageError("render: --mu must be >= 0");
+        }
         else if (a == "-o" || a == "--output")
             output = value("a file name");
         else if (a == "--camera")
@@ -226,8 +304,13 @@ int runRender(int argc, char** argv)
         robots.push_back(VirtualRobot::RobotIO::loadRobot(file));
         break;
     case ModelFileKind::ManipulationObject:
-        visualization::addSceneObject(content, *VirtualRobot::ObjectIO::loadManipulationObject(file), drawOptions);
+    {
+        const VirtualRobot::ManipulationObjectPtr object = VirtualRobot::ObjectIO::loadManipulationObject(file);
+        visualization::addSceneObject(content, *object, drawOptions);
+        if (!graspSetName.empty())
+            addGrasps(content, object, graspSetName, eefText, hands, withContacts, mu, drawOptions);
         break;
+    }
     case ModelFileKind::Obstacle:
         visualization::addSceneObject(content, *VirtualRobot::ObjectIO::loadObstacle(file), drawOptions);
         break;
@@ -238,6 +321,10 @@ int runRender(int argc, char** argv)
     }
     for (const auto& [node, jointValue] : assignments)
         applyAssignment(robots, node, jointValue);
+    if (!graspSetName.empty() && detectModelFileKind(file) != ModelFileKind::ManipulationObject)
+        throw UsageError("render: --grasps needs a manipulation object file (" + file + " is not one)");
+    if (graspSetName.empty() && (!eefText.empty() || withContacts))
+        throw UsageError("render: --eef and --contacts go with --grasps");
     if (!trajectoryName.empty() && !scene)
         throw UsageError("render: --trajectory needs a scene file (" + file + " is not one)");
     if (scene && !trajectoryName.empty())

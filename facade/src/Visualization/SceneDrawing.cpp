@@ -1,5 +1,9 @@
 #include <VirtualRobot/Visualization/SceneDrawing.h>
 
+#include <simox/core/exception.hpp>
+
+#include <cmath>
+
 #include <VirtualRobot/Grasping/Grasp.h>
 #include <VirtualRobot/Grasping/GraspSet.h>
 #include <VirtualRobot/ManipulationObject.h>
@@ -108,6 +112,48 @@ void addContacts(DrawList& list,
             line.color = color;
             list.lines.push_back(std::move(line));
         }
+    }
+}
+
+void addFrictionCones(DrawList& list,
+                      const std::vector<VirtualRobot::EndEffector::ContactInfo>& contacts,
+                      double mu, double length, int generators, const geometry::Color& color)
+{
+    if (!(mu >= 0.0) || !(length > 0.0) || generators < 3)
+        throw simox::Exception("addFrictionCones: expected mu >= 0, a length > 0 and >= 3 "
+                               "generators, got " + std::to_string(mu) + ", " +
+                               std::to_string(length) + ", " + std::to_string(generators));
+    const double halfAngle = std::atan(mu);
+    for (const VirtualRobot::EndEffector::ContactInfo& contact : contacts)
+    {
+        const Eigen::Vector3d force = contact.approachDirectionGlobal.cast<double>();
+        if (force.norm() < 1e-9)
+            continue;
+        // The forces the finger can push with lie in the cone about its approach direction;
+        // drawn from the contact point back out of the object, where the finger is.
+        const Eigen::Vector3d axis = -force.normalized();
+        const Eigen::Vector3d u = axis.unitOrthogonal();
+        const Eigen::Vector3d v = axis.cross(u);
+        const Eigen::Vector3d apex = contact.contactPointObstacleGlobal.cast<double>();
+        LineItem sides;
+        sides.strip = false;
+        sides.color = color;
+        sides.width = 1.5;
+        LineItem rim;
+        rim.color = color;
+        rim.width = 1.5;
+        for (int k = 0; k <= generators; ++k)
+        {
+            const double phi = 2.0 * M_PI * k / generators;
+            const Eigen::Vector3d edge =
+                apex + length * (std::cos(halfAngle) * axis +
+                                 std::sin(halfAngle) * (std::cos(phi) * u + std::sin(phi) * v));
+            if (k < generators)
+                sides.points.insert(sides.points.end(), {apex, edge});
+            rim.points.push_back(edge);
+        }
+        list.lines.push_back(std::move(sides));
+        list.lines.push_back(std::move(rim));
     }
 }
 

@@ -45,4 +45,13 @@ SIMOX_FACADE_EXPORT void
 addContacts(DrawList& list, const std::vector<VirtualRobot::EndEffector::ContactInfo>& contacts,
             double radius = 4.0, const geometry::Color& color = {1.0f, 0.1f, 0.1f, 1.0f});
 
+/// The friction cone at each contact: the forces the finger can apply, half-angle atan(mu) about
+/// its approach direction, drawn from the contact point out of the object, `length` mm long, as
+/// `generators` side lines and a rim. Throws simox::Exception for mu < 0, length <= 0 or fewer
+/// than 3 generators.
+SIMOX_FACADE_EXPORT void
+addFrictionCones(DrawList& list, const std::vector<VirtualRobot::EndEffector::ContactInfo>& contacts,
+                 double mu = 0.35, double length = 25.0, int generators = 8,
+                 const geometry::Color& color = {0.95f, 0.6f, 0.1f, 1.0f});
+
 } // namespace simox::visualization
