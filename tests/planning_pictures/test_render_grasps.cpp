@@ -2,8 +2,7 @@
 // `simox render OBJECT --grasps SET --eef ROBOT:EEF --contacts` as a user runs it (a picture that
 // differs from the object alone and from the frames alone; its errors).
 #include "shared_data.hpp"
-#include "temp_dir.hpp"
-#include "tool_run.hpp"
+#include "render_tool_support.hpp"
 
 #include <VirtualRobot/Visualization/SceneDrawing.h>
 
@@ -49,27 +48,12 @@ TEST(FrictionCones, SideLinesMakeTheHalfAngleAtanMuAboutTheApproachOutOfTheObjec
 namespace
 {
 namespace fs = std::filesystem;
-
-simox::test::ToolRun runTool(const simox::test::TempDir& dir, const std::string& arguments)
-{
-    return simox::test::runCommand("env -u DISPLAY " + std::string(SIMOX_TOOL) + " " + arguments, dir.path);
-}
+using simox::test::differingPixels;
+using simox::test::runRenderTool;
 
 std::string data(const std::string& relative) { return (simox::test::projectDataDir() / relative).string(); }
 
 constexpr const char* kView = " --width 240 --height 180 --backend osg";
-
-#define SKIP_WITHOUT_GL(run)                                                                                 \
-    if ((run).status != 0 && (run).err.find("no offscreen OpenGL context") != std::string::npos)            \
-    GTEST_SKIP() << (run).err
-
-std::size_t differingPixels(const simox::visualization::Image& a, const simox::visualization::Image& b)
-{
-    std::size_t count = 0;
-    for (std::size_t i = 0; i + 3 < a.rgba.size() && i + 3 < b.rgba.size(); i += 4)
-        count += (a.rgba[i] != b.rgba[i] || a.rgba[i + 1] != b.rgba[i + 1] || a.rgba[i + 2] != b.rgba[i + 2]) ? 1 : 0;
-    return count;
-}
 
 } // namespace
 
@@ -79,10 +63,10 @@ TEST(SimoxRenderGrasps, DrawsFramesHandsContactsAndCones)
     const fs::path frames = dir.path / "frames.png", hands = dir.path / "hands.png";
     const std::string cup = data("objects/cup.xml");
     const simox::test::ToolRun run =
-        runTool(dir, "render " + cup + " --grasps all" + kView + " -o " + frames.string());
+        runRenderTool(dir, "render " + cup + " --grasps all" + kView + " -o " + frames.string());
     SKIP_WITHOUT_GL(run);
     ASSERT_EQ(run.status, 0) << run.err;
-    ASSERT_EQ(runTool(dir, "render " + cup + " --grasps DemoHandGrasps --eef " +
+    ASSERT_EQ(runRenderTool(dir, "render " + cup + " --grasps DemoHandGrasps --eef " +
                                data("robots/demo_arm/demo_arm.xml") + ":Hand --hands 1 --contacts" +
                                kView + " -o " + hands.string())
                   .status,
@@ -96,16 +80,16 @@ TEST(SimoxRenderGrasps, BadInputExitsTwo)
 {
     const simox::test::TempDir dir;
     const std::string cup = data("objects/cup.xml");
-    const auto unknownSet = runTool(dir, "render " + cup + " --grasps Nope -o x.png");
+    const auto unknownSet = runRenderTool(dir, "render " + cup + " --grasps Nope -o x.png");
     EXPECT_EQ(unknownSet.status, 2);
     EXPECT_NE(unknownSet.err.find("DemoHandGrasps"), std::string::npos) << unknownSet.err;
-    const auto notAnObject = runTool(dir, "render " + data("scenes/demo_scene.xml") + " --grasps all -o x.png");
+    const auto notAnObject = runRenderTool(dir, "render " + data("scenes/demo_scene.xml") + " --grasps all -o x.png");
     EXPECT_EQ(notAnObject.status, 2);
-    const auto unknownEef = runTool(dir, "render " + cup + " --grasps all --eef " +
+    const auto unknownEef = runRenderTool(dir, "render " + cup + " --grasps all --eef " +
                                              data("robots/demo_arm/demo_arm.xml") + ":Claw -o x.png");
     EXPECT_EQ(unknownEef.status, 2);
     EXPECT_NE(unknownEef.err.find("no end effector 'Claw'"), std::string::npos) << unknownEef.err;
-    EXPECT_EQ(runTool(dir, "render " + cup + " --contacts -o x.png").status, 2);
+    EXPECT_EQ(runRenderTool(dir, "render " + cup + " --contacts -o x.png").status, 2);
 }
 
 #endif

@@ -1,8 +1,7 @@
 // `simox render SCENE --trajectory NAME [--ghosts N]` as a user runs it: a picture of the TCP trace
 // and ghost poses, different from the scene alone, and its errors.
 #include "shared_data.hpp"
-#include "temp_dir.hpp"
-#include "tool_run.hpp"
+#include "render_tool_support.hpp"
 
 #include <simox/visualization/image.hpp>
 
@@ -13,28 +12,12 @@
 namespace
 {
 namespace fs = std::filesystem;
-
-simox::test::ToolRun runTool(const simox::test::TempDir& dir, const std::string& arguments)
-{
-    return simox::test::runCommand("env -u DISPLAY " + std::string(SIMOX_TOOL) + " " + arguments, dir.path);
-}
+using simox::test::differingPixels;
+using simox::test::runRenderTool;
 
 std::string demoScene() { return (simox::test::projectDataDir() / "scenes/demo_scene.xml").string(); }
 
 constexpr const char* kView = " --camera 1200 -1600 1600 -300 0 950 --width 240 --height 180 --backend osg";
-
-/// Skips the test when there is no offscreen GL here (as a missing context says).
-#define SKIP_WITHOUT_GL(run)                                                                                 \
-    if ((run).status != 0 && (run).err.find("no offscreen OpenGL context") != std::string::npos)            \
-    GTEST_SKIP() << (run).err
-
-std::size_t differingPixels(const simox::visualization::Image& a, const simox::visualization::Image& b)
-{
-    std::size_t count = 0;
-    for (std::size_t i = 0; i + 3 < a.rgba.size() && i + 3 < b.rgba.size(); i += 4)
-        count += (a.rgba[i] != b.rgba[i] || a.rgba[i + 1] != b.rgba[i + 1] || a.rgba[i + 2] != b.rgba[i + 2]) ? 1 : 0;
-    return count;
-}
 
 } // namespace
 
@@ -43,7 +26,7 @@ TEST(SimoxRenderTrajectory, DrawsTheTraceAndGhostsOfASceneTrajectory)
     const simox::test::TempDir dir;
     const fs::path ghosts = dir.path / "ghosts.png", solid = dir.path / "solid.png", plain = dir.path / "plain.png";
     const simox::test::ToolRun run =
-        runTool(dir, "render " + demoScene() + " --trajectory HomeToReady --ghosts 3" + kView + " -o " + ghosts.string());
+        runRenderTool(dir, "render " + demoScene() + " --trajectory HomeToReady --ghosts 3" + kView + " -o " + ghosts.string());
     SKIP_WITHOUT_GL(run);
     ASSERT_EQ(run.status, 0) << run.err;
     const simox::visualization::Image withGhosts = simox::visualization::readPng(ghosts.string());
@@ -52,8 +35,8 @@ TEST(SimoxRenderTrajectory, DrawsTheTraceAndGhostsOfASceneTrajectory)
     EXPECT_GT(share, 0.02);
     EXPECT_LT(share, 0.9);
 
-    ASSERT_EQ(runTool(dir, "render " + demoScene() + " --trajectory HomeToReady --ghosts 0" + kView + " -o " + solid.string()).status, 0);
-    ASSERT_EQ(runTool(dir, "render " + demoScene() + kView + " -o " + plain.string()).status, 0);
+    ASSERT_EQ(runRenderTool(dir, "render " + demoScene() + " --trajectory HomeToReady --ghosts 0" + kView + " -o " + solid.string()).status, 0);
+    ASSERT_EQ(runRenderTool(dir, "render " + demoScene() + kView + " -o " + plain.string()).status, 0);
     const simox::visualization::Image withoutGhosts = simox::visualization::readPng(solid.string());
     const simox::visualization::Image scene = simox::visualization::readPng(plain.string());
     // Ghosts along the motion change the picture; so does the trace over the scene alone.
@@ -66,17 +49,17 @@ TEST(SimoxRenderTrajectory, UnknownTrajectoryOrNoSceneIsAUsageError)
     const simox::test::TempDir dir;
     const fs::path png = dir.path / "never.png";
     const simox::test::ToolRun unknown =
-        runTool(dir, "render " + demoScene() + " --trajectory Nope -o " + png.string());
+        runRenderTool(dir, "render " + demoScene() + " --trajectory Nope -o " + png.string());
     EXPECT_EQ(unknown.status, 2);
     EXPECT_NE(unknown.err.find("no trajectory 'Nope'"), std::string::npos) << unknown.err;
     EXPECT_NE(unknown.err.find("HomeToReady"), std::string::npos) << unknown.err;
-    const simox::test::ToolRun robot = runTool(
+    const simox::test::ToolRun robot = runRenderTool(
         dir, "render " + (simox::test::projectDataDir() / "robots/demo_arm/demo_arm.xml").string() +
                  " --trajectory HomeToReady -o " + png.string());
     EXPECT_EQ(robot.status, 2);
     EXPECT_NE(robot.err.find("needs a scene file"), std::string::npos) << robot.err;
     const simox::test::ToolRun badCount =
-        runTool(dir, "render " + demoScene() + " --trajectory HomeToReady --ghosts -1 -o " + png.string());
+        runRenderTool(dir, "render " + demoScene() + " --trajectory HomeToReady --ghosts -1 -o " + png.string());
     EXPECT_EQ(badCount.status, 2);
     EXPECT_NE(badCount.err.find("--ghosts"), std::string::npos) << badCount.err;
     EXPECT_FALSE(fs::exists(png));
