@@ -8,7 +8,10 @@ extern "C" __attribute__((visibility("default"))) const char* __asan_default_opt
 }
 
 // Coin3D allocates field instances at SoDB::init that it never frees (a third-party leak).
+// OMPL 1.5's LazyPRM::solve clones states it never frees (seen with fast_unwind_on_malloc=0:
+// cloneState <- LazyPRM::solve; the only OMPL planner of the plugin's tests that leaks). The
+// fast unwinder stops inside libompl, so the whole library is named.
 extern "C" __attribute__((visibility("default"))) const char* __lsan_default_suppressions()
 {
-    return "leak:libCoin.so\n";
+    return "leak:libCoin.so\nleak:libompl.so\n";
 }
