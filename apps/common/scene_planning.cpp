@@ -12,6 +12,7 @@
 #include <VirtualRobot/Scene.h>
 
 #include <simox/planning/joint_state_space.hpp>
+#include <simox/plugin/plugin_options.hpp>
 
 namespace simox::tool
 {
@@ -98,6 +99,16 @@ ScenePlanning makeScenePlanning(const VirtualRobot::Scene& scene,
         planning::jointStateSpace(robot->model(), planning.joints), planning.validity,
         options.resolution);
     return planning;
+}
+
+std::shared_ptr<const ik::IkSolverPlugin> goalIkSolver(plugin::PluginRegistry& registry,
+                                                       const plugin::Config& config)
+{
+    const std::string configured = config.backend(ik::IkSolverPlugin::kPluginKind);
+    const std::string name = !configured.empty()                                 ? configured
+                             : registry.contains(ik::IkSolverPlugin::kPluginKind, "lm") ? "lm"
+                                                                                    : "jacobian";
+    return plugin::createConfigured<ik::IkSolverPlugin>(registry, config, name);
 }
 
 std::string ScenePlanning::whyInvalid(const planning::State& state) const

@@ -7,6 +7,9 @@
 #include <VirtualRobot/VirtualRobot.h>
 
 #include <simox/collision/collision_world.hpp>
+#include <simox/ik/ik_solver_plugin.hpp>
+#include <simox/plugin/config.hpp>
+#include <simox/plugin/plugin_registry.hpp>
 #include <simox/planning/robot_state_validity_checker.hpp>
 #include <simox/planning/space_information.hpp>
 
@@ -39,6 +42,12 @@ struct ScenePlanning
     /// Why `state` is not valid: "is out of the joint limits" or "is in collision (A with B)".
     std::string whyInvalid(const planning::State& state) const;
 };
+
+/// The IK solver that samples goal configurations for grasps: the config's [ik-solver] backend,
+/// else lm when the plugin is there (random restarts: 100 % on ArmarIII's arm and torso in
+/// bench_kinematics), else the built-in GenericIK (jacobian). The config's options applied.
+std::shared_ptr<const ik::IkSolverPlugin> goalIkSolver(plugin::PluginRegistry& registry,
+                                                       const plugin::Config& config);
 
 /// Only pairs in which a body moves with the set's joints are checked (a base on a table
 /// stands still). Throws UsageError for a node set with a fixed node.

@@ -220,7 +220,7 @@ std::string writeArmarScene(const std::filesystem::path& data, const std::filesy
 int runPipeline(const std::string& sceneFile, const DemoSettings& settings,
                 const CommonOptions& options)
 {
-    nlohmann::json summary;
+    nlohmann::ordered_json summary;
     summary["seed"] = settings.seed;
     const plugin::Config config = loadToolConfig(options);
     plugin::PluginRegistry registry = plugin::discoverPlugins(config);
@@ -289,13 +289,7 @@ int runPipeline(const std::string& sceneFile, const DemoSettings& settings,
     std::stable_sort(byQuality.begin(), byQuality.end(),
                      [](const VirtualRobot::GraspPtr& a, const VirtualRobot::GraspPtr& b)
                      { return a->getQuality() > b->getQuality(); });
-    // The config's IK solver; else lm (restarts, 100 % on ArmarIII's arm and torso in
-    // bench_kinematics) when the plugin is there, else the built-in GenericIK.
-    const std::string ikName = !config.backend("ik-solver").empty() ? config.backend("ik-solver")
-                               : registry.contains("ik-solver", "lm") ? "lm"
-                                                                      : "jacobian";
-    std::shared_ptr<const ik::IkSolverPlugin> solver =
-        plugin::createConfigured<ik::IkSolverPlugin>(registry, config, ikName);
+    std::shared_ptr<const ik::IkSolverPlugin> solver = goalIkSolver(registry, config);
     // A goal must be valid as the planner sees states: bounds, the world's pairs.
     const auto validGoal = std::make_shared<planning::FunctionValidityChecker>(
         [&setup](const planning::State& q) { return setup.information->isValid(q); });
@@ -338,22 +332,18 @@ int runPipeline(const std::string& sceneFile, const DemoSettings& settings,
     planning::PlannerResult result;
     planning::Path path;
     double planMs = 0.0, shortcutMs = 0.0, dense = 0.0;
-    const ScenePlanning* used = &setup;
-    ScenePlanning finer;
+    // A finer step needs only a new motion validator: the world and the checker stay.
+    std::shared_ptr<const planning::SpaceInformation> information = setup.information;
     for (double resolution = planningOptions.resolution;; resolution /= 2.0)
     {
         if (resolution != planningOptions.resolution)
-        {
-            ScenePlanningOptions refined = planningOptions;
-            refined.resolution = resolution;
-            finer = makeScenePlanning(*scene, robot, set, checker, refined);
-            used = &finer;
-        }
+            information = std::make_shared<planning::SpaceInformation>(
+                setup.information->spacePtr(), setup.validity, resolution);
         simox::planning::BiRrt planner;
-        planner.setup(used->information, {{"seed", static_cast<std::int64_t>(settings.seed)}});
+        planner.setup(information, {{"seed", static_cast<std::int64_t>(settings.seed)}});
         const auto planBegan = Clock::now();
         result = planner.solve(
-            planning::ProblemDefinition::between(used->information->space(), start, goal),
+            planning::ProblemDefinition::between(information->space(), start, goal),
             planning::TerminationCondition::afterSeconds(settings.timeLimit));
         if (!result.status.solved())
             throw simox::Exception("demo: no motion to the grasp: " + result.status.toString());
@@ -362,10 +352,10 @@ int runPipeline(const std::string& sceneFile, const DemoSettings& settings,
         planning::ShortcutOptions shortcut;
         shortcut.attempts = 100;
         shortcut.seed = settings.seed;
-        path = planning::shortcutPath(*used->information, result.path, shortcut);
+        path = planning::shortcutPath(*information, result.path, shortcut);
         shortcutMs += msSince(shortcutBegan);
-        dense = used->information->recheckResolution() / 2.0;
-        const auto bad = planning::firstInvalidSegment(*used->information, path, dense);
+        dense = information->recheckResolution() / 2.0;
+        const auto bad = planning::firstInvalidSegment(*information, path, dense);
         if (!bad)
             break;
         if (resolution < planningOptions.resolution / 8.0)
@@ -376,16 +366,16 @@ int runPipeline(const std::string& sceneFile, const DemoSettings& settings,
                  std::to_string(resolution / 2.0) + " rad");
     }
     progress("motion: " + std::to_string(result.path.size()) + " states (" +
-             std::to_string(planning::pathLength(used->information->space(), result.path)) +
+             std::to_string(planning::pathLength(information->space(), result.path)) +
              " rad), shortcut to " + std::to_string(path.size()) + " (" +
-             std::to_string(planning::pathLength(used->information->space(), path)) + " rad)");
+             std::to_string(planning::pathLength(information->space(), path)) + " rad)");
     summary["stages_ms"]["plan"] = planMs;
     summary["stages_ms"]["shortcut"] = shortcutMs;
-    summary["path"] = {{"resolution", used->information->resolution()},
+    summary["path"] = {{"resolution", information->resolution()},
                        {"states_raw", result.path.size()},
                        {"states", path.size()},
-                       {"length_raw", planning::pathLength(used->information->space(), result.path)},
-                       {"length", planning::pathLength(used->information->space(), path)},
+                       {"length_raw", planning::pathLength(information->space(), result.path)},
+                       {"length", planning::pathLength(information->space(), path)},
                        {"states_checked", result.stats.statesChecked},
                        {"dense_recheck_step", dense}};
 

@@ -64,7 +64,8 @@ joint space's metric, default 0.05) and shortcut N times (default 100; 0: not at
 --planner takes any planner the registry found: rrt, birrt (default; ik-rrt with --grasp),
 ik-rrt, ompl:ALGORITHM (e.g. ompl:RRTConnect), or a plugin's name. --param sets one of its
 declared parameters (simox config lists them); the config's [planner.NAME] table applies first.
---time-limit is in wall-clock seconds (default 10). -o writes the scene with the path added as a
+With --grasp the goal configurations come from IK: the config's [ik-solver], else lm when
+present, else the built-in jacobian. --time-limit is in wall-clock seconds (default 10). -o writes the scene with the path added as a
 <Trajectory> (atomically).
 
 Exit status: 0 solved, 1 no solution within the limit, 2 bad input. --json prints {"status",
@@ -311,13 +312,13 @@ int runPlan(int argc, char** argv)
 
     const planning::State start =
         configurationState(*scene, robot, set, "--start", startName, startList);
-    auto refuse = [&](const std::string& what, const planning::State& state) -> int
+    auto requireValid = [&](const std::string& what, const planning::State& state)
     {
-        throw UsageError("plan: the " + what + " (" + describeState(state) + ") " +
-                         setup.whyInvalid(state));
+        if (!information->isValid(state))
+            throw UsageError("plan: the " + what + " (" + describeState(state) + ") " +
+                             setup.whyInvalid(state));
     };
-    if (!information->isValid(start))
-        return refuse("start", start);
+    requireValid("start", start);
 
     // The goal: a state, or IK samples for a grasp.
     planning::ProblemDefinition problem;
@@ -326,8 +327,7 @@ int runPlan(int argc, char** argv)
     {
         const planning::State goal =
             configurationState(*scene, robot, set, "--goal", goalName, goalList);
-        if (!information->isValid(goal))
-            return refuse("goal", goal);
+        requireValid("goal", goal);
         problem = planning::ProblemDefinition::between(space, start, goal);
     }
     plugin::PluginRegistry registry = plugin::discoverPlugins(config);
@@ -338,10 +338,7 @@ int runPlan(int argc, char** argv)
         const VirtualRobot::ManipulationObjectPtr object = planningOptions.graspedObject;
         if (!set->getTCP())
             throw UsageError("plan: --grasp needs a TCP; node set '" + setName + "' has none");
-        const std::string ikName = config.backend("ik-solver").empty() ? "jacobian"
-                                                                       : config.backend("ik-solver");
-        std::shared_ptr<const ik::IkSolverPlugin> solver =
-            plugin::createConfigured<ik::IkSolverPlugin>(registry, config, ikName);
+        std::shared_ptr<const ik::IkSolverPlugin> solver = goalIkSolver(registry, config);
         planning::IkGoalSamplerOptions samplerOptions;
         samplerOptions.restarts = 20;
         samplerOptions.attemptsPerTarget = 20;

@@ -46,19 +46,12 @@ PlannerResult Rrt::doSolve(const ProblemDefinition& problem, Termination& termin
         const long near = tree_->nearest(target);
         const rrt::Growth growth =
             rrt::grow(spaceInformation(), counter(), *tree_, near, target, mode, stepSize_);
+        // The first new node that satisfies the goal (for a goal state: the one grown onto it).
         long reached = -1;
-        if (goalState && growth.result == rrt::GrowResult::Reached && towardsGoal)
-            reached = growth.last;
-        if (isRegion)
-            for (long node = growth.firstAdded; node < static_cast<long>(tree_->size()); ++node)
-                if (problem.goal->isSatisfied(tree_->state(node)))
-                {
-                    reached = node;
-                    break;
-                }
-        if (goalState && reached < 0 && growth.result != rrt::GrowResult::Failed &&
-            problem.goal->isSatisfied(tree_->state(growth.last)))
-            reached = growth.last;
+        for (long node = growth.firstAdded; node < static_cast<long>(tree_->size()) && reached < 0;
+             ++node)
+            if (problem.goal->isSatisfied(tree_->state(node)))
+                reached = node;
         if (reached >= 0)
         {
             const rrt::TreePath path = rrt::branchPath(*tree_, reached);
