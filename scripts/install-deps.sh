@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libboost-dev libboost-filesystem-dev libboost-system-dev
   libtomlplusplus-dev nlohmann-json3-dev libbz2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libfcl-dev libccd-dev libbullet-dev
+  libfcl-dev libccd-dev libbullet-dev libode-dev
   libassimp-dev libcoin-dev libsoqt520-dev
   libopenscenegraph-dev qtbase5-dev
   libqhull-dev liborocos-kdl-dev zlib1g-dev libompl-dev
