@@ -203,7 +203,8 @@ void Config::mergeText(const std::string& text, const std::string& sourceName)
 std::string Config::backend(const std::string& kind) const
 {
     const ConfigEntry* entry = find(kind + ".backend");
-    return entry != nullptr ? std::get<std::string>(entry->value) : std::string();
+    const std::string* name = entry != nullptr ? std::get_if<std::string>(&entry->value) : nullptr;
+    return name != nullptr ? *name : std::string();
 }
 
 std::map<std::string, ConfigEntry> Config::optionEntries(const std::string& kind,
@@ -253,7 +254,12 @@ void Config::validate(const PluginRegistry& registry) const
             key.compare(key.size() - suffix.size(), suffix.size(), suffix) != 0)
             continue;
         const std::string kind = key.substr(0, key.size() - suffix.size());
-        const std::string& backend = std::get<std::string>(entry.value);
+        // A selection is KIND.backend (a string); KIND.NAME.backend is an option named "backend"
+        // of plugin NAME ([mesh-loader] x.backend = false), checked by the plugin, not here.
+        const std::string* selected = std::get_if<std::string>(&entry.value);
+        if (kind.find('.') != std::string::npos || selected == nullptr)
+            continue;
+        const std::string& backend = *selected;
         if (registry.contains(kind, backend))
             continue;
         fail(entry.origin, "unknown " + kind + " backend \"" + backend + "\"; backends found for " +
