@@ -76,6 +76,13 @@ function(simox_add_plugin)
     set_target_properties(${target} PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
   endif()
 
+  # The project's own plugins (plugins/CMakeLists.txt sets SIMOX_RECORD_PLUGINS) are listed as
+  # KIND/NAME, so that tests know which plugins the build includes (tests/support/skip_policy.hpp).
+  if(SIMOX_RECORD_PLUGINS)
+    set_property(GLOBAL APPEND PROPERTY SIMOX_BUILT_PLUGINS "${ARG_KIND}/${ARG_NAME}")
+    set_property(GLOBAL APPEND PROPERTY SIMOX_BUILT_PLUGIN_TARGETS ${target})
+  endif()
+
   if(NOT ARG_NO_INSTALL)
     set(destination ${ARG_INSTALL_DESTINATION})
     if(NOT destination)

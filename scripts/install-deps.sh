@@ -12,6 +12,7 @@ packages=(
   libassimp-dev libcoin-dev libsoqt520-dev
   libopenscenegraph-dev qtbase5-dev
   libqhull-dev liborocos-kdl-dev zlib1g-dev libompl-dev
+  libopenmpi-dev openmpi-bin
   xvfb xauth libgl1-mesa-dri libosmesa6-dev libegl-dev libegl-mesa0
 )
 

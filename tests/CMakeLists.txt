@@ -8,6 +8,11 @@ include(GoogleTest)
 # links the engine alone: the facade's headers are then not on its include path.
 function(simox_add_test name)
   cmake_parse_arguments(ARG "ENGINE_ONLY" "" "SOURCES;LIBS" ${ARGN})
+  # plugins/CMakeLists.txt: the plugins this build includes, the folders whose plugins it does not.
+  get_property(built_plugins GLOBAL PROPERTY SIMOX_BUILT_PLUGINS)
+  get_property(plugins_not_built GLOBAL PROPERTY SIMOX_PLUGINS_NOT_BUILT)
+  string(REPLACE ";" "," built_plugins "${built_plugins}")
+  string(REPLACE ";" "," plugins_not_built "${plugins_not_built}")
   add_executable(${name} ${ARG_SOURCES} ${SIMOX_SANITIZER_DEFAULTS})
   if(ARG_ENGINE_ONLY)
     target_link_libraries(${name} PRIVATE Simox::core GTest::gtest GTest::gtest_main ${ARG_LIBS})
@@ -19,7 +24,9 @@ function(simox_add_test name)
     SIMOX_SHARED_DIR="${SIMOX_SHARED_DIR}"
     SIMOX_PROJECT_DATA_DIR="${SIMOX_PROJECT_DATA_DIR}"
     SIMOX_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
-    SIMOX_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    SIMOX_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    SIMOX_BUILT_PLUGINS="${built_plugins}"
+    SIMOX_PLUGINS_NOT_BUILT="${plugins_not_built}")
   simox_project_target(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SIMOX_PLUGIN_PATH=${SIMOX_BUILD_PLUGIN_DIR}")
 endfunction()

@@ -79,8 +79,14 @@ inline std::vector<ExpectedAnswer> readExpected(const std::filesystem::path& fil
 struct Backends
 {
     plugin::PluginRegistry registry = plugin::discoverPlugins(plugin::Config());
+    /// Every collision backend found. A collision plugin that the build includes and that does not
+    /// load fails the calling test (tests/support/skip_policy.hpp): the backend-agreement tests
+    /// compare every backend the build has, not the ones that happen to load.
     std::vector<std::shared_ptr<collision::CollisionBackend>> all()
     {
+        const std::string missing = builtPluginsMissing(registry, collision::CollisionBackend::kPluginKind);
+        if (!missing.empty())
+            ADD_FAILURE() << "collision plugins built but not loaded: " << missing;
         std::vector<std::shared_ptr<collision::CollisionBackend>> result;
         for (const std::string& name : registry.names(collision::CollisionBackend::kPluginKind))
             result.push_back(registry.create<collision::CollisionBackend>(name));

@@ -22,9 +22,15 @@ Eigen::Matrix4f at(float x, float y, float z)
     return pose;
 }
 
+/// Every collision backend found; one that the build includes and that does not load fails the
+/// calling test (tests/support/skip_policy.hpp).
 std::vector<std::string> backendNames()
 {
     simox::test::Backends found;
+    const std::string missing =
+        simox::test::builtPluginsMissing(found.registry, simox::collision::CollisionBackend::kPluginKind);
+    if (!missing.empty())
+        ADD_FAILURE() << "collision plugins built but not loaded: " << missing;
     return found.registry.names(simox::collision::CollisionBackend::kPluginKind);
 }
 

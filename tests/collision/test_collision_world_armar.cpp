@@ -27,9 +27,8 @@ class ArmarWorld : public ::testing::Test
     void SetUp() override
     {
         SIMOX_REQUIRE_SHARED(kArmar);
-        if (!found.registry.contains("mesh-loader", "coin"))
-            GTEST_SKIP() << "the coin mesh-loader plugin is not built (ArmarIII's collision "
-                            "meshes are .iv files); install libcoin-dev";
+        SIMOX_REQUIRE_PLUGIN(found.registry, "mesh-loader", "coin",
+                             "ArmarIII's collision meshes are .iv files; install libcoin-dev");
         robot = VirtualRobot::RobotIO::loadRobot(test::sharedPath(kArmar).string(),
                                                  VirtualRobot::RobotIO::eCollisionModel)
                     ->modelPtr();

@@ -25,8 +25,7 @@ double deepest(const CollisionResult& result)
 TEST(ContactDepth, PqpEstimateEqualsFclOnOverlappingBoxes)
 {
     simox::test::Backends found;
-    if (!found.registry.contains(CollisionBackend::kPluginKind, "fcl"))
-        GTEST_SKIP() << "the fcl plugin is not built";
+    SIMOX_REQUIRE_PLUGIN(found.registry, CollisionBackend::kPluginKind, "fcl", "the reference depth");
     const auto fcl = found.registry.create<CollisionBackend>("fcl");
     const auto pqp = std::make_shared<PqpBackend>();
     const std::vector<simox::geometry::PlacedPrimitive> big{{simox::geometry::Box{100, 100, 100}}};

@@ -54,9 +54,8 @@ class ManualCollision : public ::testing::Test
     {
         SIMOX_REQUIRE_SHARED("data/simox/robots/ArmarIII/ArmarIII.xml");
         simox::test::Backends found;
-        if (!found.registry.contains("mesh-loader", "coin"))
-            GTEST_SKIP() << "the coin mesh-loader plugin is not built (ArmarIII's collision "
-                            "meshes are .iv files); install libcoin-dev";
+        SIMOX_REQUIRE_PLUGIN(found.registry, "mesh-loader", "coin",
+                             "ArmarIII's collision meshes are .iv files; install libcoin-dev");
         robot = RobotIO::loadRobot(
             simox::test::sharedPath("data/simox/robots/ArmarIII/ArmarIII.xml").string(),
             RobotIO::eCollisionModel);

@@ -60,28 +60,29 @@ std::vector<Case> smallCases()
     cases.push_back({"cylinder-sphere",
                      geometry::tessellate(geometry::Cylinder{8.0f, 60.0f}, coarse),
                      geometry::tessellate(geometry::Sphere{15.0f}, coarse), 40.0});
-    if (std::filesystem::exists(test::sharedPath("bench/meshes/Piggy6.stl")))
-    {
-        // A 300-triangle patch of the bench mesh: open, irregular, real.
-        geometry::TriMesh piggy = test::loadBenchMesh();
-        geometry::TriMesh patch;
-        patch.vertices = piggy.vertices;
-        patch.triangles.assign(piggy.triangles.begin(), piggy.triangles.begin() + 300);
-        const Eigen::Vector3f centre = patch.vertices[patch.triangles[0][0]];
-        for (Eigen::Vector3f& v : patch.vertices)
-            v -= centre;
-        cases.push_back({"piggy-patch", patch, patch, 30.0});
-    }
     return cases;
 }
 
-} // namespace
+/// A 300-triangle patch of the bench mesh ../shared/bench/meshes/Piggy6.stl: open, irregular, real.
+Case piggyPatchCase()
+{
+    geometry::TriMesh piggy = test::loadBenchMesh();
+    geometry::TriMesh patch;
+    patch.vertices = piggy.vertices;
+    patch.triangles.assign(piggy.triangles.begin(), piggy.triangles.begin() + 300);
+    const Eigen::Vector3f centre = patch.vertices[patch.triangles[0][0]];
+    for (Eigen::Vector3f& v : patch.vertices)
+        v -= centre;
+    return {"piggy-patch", patch, patch, 30.0};
+}
 
-TEST(PqpBackend, AgreesWithBruteForceOnSmallMeshes)
+/// Random poses (one generator seeded 11 over all cases, in order): PQP's collide and distance
+/// against the brute-force reference.
+void expectAgreesWithBruteForce(const std::vector<Case>& cases)
 {
     const auto backend = std::make_shared<PqpBackend>();
     std::mt19937 rng(11);
-    for (const Case& c : smallCases())
+    for (const Case& c : cases)
     {
         const auto ma = backend->createModel(c.a);
         const auto mb = backend->createModel(c.b);
@@ -105,6 +106,19 @@ TEST(PqpBackend, AgreesWithBruteForceOnSmallMeshes)
         EXPECT_GT(collisions, trials / 10) << c.name;
         EXPECT_LT(collisions, trials - trials / 10) << c.name;
     }
+}
+
+} // namespace
+
+TEST(PqpBackend, AgreesWithBruteForceOnSmallMeshes) { expectAgreesWithBruteForce(smallCases()); }
+
+TEST(PqpBackend, AgreesWithBruteForceOnAPatchOfPiggy6)
+{
+    SIMOX_REQUIRE_SHARED("bench/meshes/Piggy6.stl");
+    // The small cases first, so that the patch sees the poses it always saw.
+    std::vector<Case> cases = smallCases();
+    cases.push_back(piggyPatchCase());
+    expectAgreesWithBruteForce(cases);
 }
 
 TEST(PqpBackend, SecurityMarginMeansDistanceAtMostTheMargin)

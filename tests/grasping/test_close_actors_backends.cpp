@@ -41,9 +41,7 @@ class CloseActorsOnEveryBackend : public ::testing::TestWithParam<std::tuple<Han
     {
         const HandCase hand = std::get<0>(GetParam());
         SIMOX_REQUIRE_SHARED(hand.file);
-        if (!registry.contains("mesh-loader", "coin"))
-            GTEST_SKIP() << "the coin mesh-loader plugin is not built (the hands' meshes are .iv "
-                            "and .wrl files); install libcoin-dev";
+        SIMOX_REQUIRE_PLUGIN(registry, "mesh-loader", "coin", "the hands' meshes are .iv and .wrl files");
         robot = VirtualRobot::RobotIO::loadRobot(test::sharedPath(hand.file).string(),
                                                  VirtualRobot::RobotIO::eCollisionModel);
         ASSERT_TRUE(robot);
@@ -95,12 +93,18 @@ TEST_P(CloseActorsOnEveryBackend, SameContactsWithinOneMillimetre)
         EXPECT_NEAR(c.approachDirectionGlobal.norm(), 1.0, 1e-9);
     }
     const Eigen::VectorXd referenceQ = closedQ;
+    // Every collision backend the build includes is compared; one that is built and does not
+    // load is a failure, one that is not built is reported.
     int compared = 0;
     for (const char* name : {"fcl", "bullet"})
     {
         if (!registry.contains("collision", name))
         {
-            std::cout << "skipping the " << name << " collision backend: its plugin is not built\n";
+            if (test::pluginBuilt("collision", name))
+                ADD_FAILURE() << "the collision plugin '" << name << "' is part of this build but does not load: "
+                              << registry.refusalsFor("collision", name);
+            else
+                std::cout << "the " << name << " collision backend is not compared: its plugin is not built\n";
             continue;
         }
         SCOPED_TRACE(name);
@@ -122,8 +126,8 @@ TEST_P(CloseActorsOnEveryBackend, SameContactsWithinOneMillimetre)
             EXPECT_LT((a.contactPointFingerGlobal - b.contactPointFingerGlobal).norm(), 1.0);
         }
     }
-    if (compared == 0)
-        GTEST_SKIP() << "neither the fcl nor the bullet plugin is built: nothing to compare";
+    if (compared == 0 && !HasFailure())
+        SIMOX_SKIP_OR_FAIL("neither the fcl nor the bullet plugin is built: nothing to compare");
 }
 
 TEST_P(CloseActorsOnEveryBackend, TheFacadeCallsTheEngine)

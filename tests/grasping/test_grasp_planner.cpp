@@ -32,8 +32,7 @@ class PlanOnABox : public ::testing::Test
     {
         SIMOX_REQUIRE_SHARED(kArmarHand);
         plugin::PluginRegistry registry = plugin::discoverPlugins(plugin::Config());
-        if (!registry.contains("mesh-loader", "coin"))
-            GTEST_SKIP() << "the coin mesh-loader plugin is not built (the hand's meshes are .iv)";
+        SIMOX_REQUIRE_PLUGIN(registry, "mesh-loader", "coin", "the hand's meshes are .iv");
         robot = VirtualRobot::RobotIO::loadRobot(test::sharedPath(kArmarHand).string(),
                                                  VirtualRobot::RobotIO::eCollisionModel);
         ASSERT_TRUE(robot);

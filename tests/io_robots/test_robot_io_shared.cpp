@@ -6,6 +6,8 @@
 #include "xml_file_text.hpp"
 
 #include <VirtualRobot/RuntimeEnvironment.h>
+#include <simox/plugin/plugin_discovery.hpp>
+#include <simox/plugin/plugin_registry.hpp>
 
 #include <regex>
 
@@ -123,9 +125,8 @@ namespace
 TEST(RobotIoShared, ArmarIIIFullLoadBuildsCollisionModelsAndBoxCentreCoM)
 {
     SIMOX_REQUIRE_SHARED("data/simox/robots/ArmarIII/ArmarIII.xml");
-    const char* pluginPath = std::getenv("SIMOX_PLUGIN_PATH");
-    if (!pluginPath || !fs::exists(fs::path(pluginPath) / "libsimox-mesh-loader-coin.so"))
-        GTEST_SKIP() << "the coin mesh-loader plugin is not built (needed for ArmarIII's .iv meshes)";
+    const plugin::PluginRegistry registry = plugin::discoverPlugins(plugin::Config());
+    SIMOX_REQUIRE_PLUGIN(registry, "mesh-loader", "coin", "needed for ArmarIII's .iv meshes");
     std::vector<Warning> warnings;
     const auto model = test::loadQuietly(test::sharedPath("data/simox/robots/ArmarIII/ArmarIII.xml").string(), &warnings);
     for (const Warning& w : warnings)

@@ -6,6 +6,8 @@
 #include <simox/kinematics/jacobian.hpp>
 #include <simox/model/kinematics.hpp>
 
+#include "shared_data.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,19 +17,10 @@
 namespace simox::test
 {
 
-inline std::string sharedPath(const std::string& relative) { return std::string(SIMOX_SHARED_DIR) + "/" + relative; }
 inline std::string projectDataPath(const std::string& relative)
 {
     return std::string(SIMOX_PROJECT_DATA_DIR) + "/" + relative;
 }
-
-/// GTEST_SKIP()s the calling test when `file` is missing (the shared folder is optional).
-#define SIMOX_SKIP_IF_MISSING(file)                                                                \
-    do                                                                                             \
-    {                                                                                              \
-        if (!std::filesystem::exists(file))                                                        \
-            GTEST_SKIP() << "missing " << (file) << " (../shared not available)";                  \
-    } while (false)
 
 inline std::shared_ptr<const model::RobotModel> loadStructure(const std::string& file)
 {

@@ -313,13 +313,13 @@ TEST(IkChain, VerifySolutionRejectsOutOfLimitsAndBadPoses)
 #ifdef SIMOX_HAVE_IK_LM
 TEST(LmIkSolver, RoundTripsOnPandaUr5AndArmarOneAttempt)
 {
+    SIMOX_REQUIRE_SHARED("bench/robots/panda.xml");
+    SIMOX_REQUIRE_SHARED("bench/robots/ur5.xml");
     const ik::LmIkSolver solver;
-    for (const auto& [file, set] : {std::pair<std::string, std::string>{sharedPath("bench/robots/panda.xml"), "Arm"},
-                                    {sharedPath("bench/robots/ur5.xml"), "Arm"},
+    for (const auto& [file, set] : {std::pair<std::string, std::string>{sharedPath("bench/robots/panda.xml").string(), "Arm"},
+                                    {sharedPath("bench/robots/ur5.xml").string(), "Arm"},
                                     {projectDataPath("robots/demo_arm/demo_arm.xml"), "Arm"}})
     {
-        if (!std::filesystem::exists(file))
-            continue;
         const RoundTrip r = roundTrips(solver, file, set, 200, 0, 0.1, 1e-3);
         // One attempt from a random seed: a local method cannot solve every query (measured:
         // Panda 91, UR5 over 120, demo arm 106 of 200).
@@ -329,13 +329,14 @@ TEST(LmIkSolver, RoundTripsOnPandaUr5AndArmarOneAttempt)
 
 TEST(LmIkSolver, RestartsSolveEveryRoundTrip)
 {
+    SIMOX_REQUIRE_SHARED("bench/robots/panda.xml");
+    SIMOX_REQUIRE_SHARED("bench/robots/ur5.xml");
+    SIMOX_REQUIRE_SHARED("data/simox/robots/ArmarIII/ArmarIII.xml");
     const ik::LmIkSolver solver;
-    for (const auto& [file, set] : {std::pair<std::string, std::string>{sharedPath("bench/robots/panda.xml"), "Arm"},
-                                    {sharedPath("bench/robots/ur5.xml"), "Arm"},
-                                    {sharedPath("data/simox/robots/ArmarIII/ArmarIII.xml"), "TorsoRightArm"}})
+    for (const auto& [file, set] : {std::pair<std::string, std::string>{sharedPath("bench/robots/panda.xml").string(), "Arm"},
+                                    {sharedPath("bench/robots/ur5.xml").string(), "Arm"},
+                                    {sharedPath("data/simox/robots/ArmarIII/ArmarIII.xml").string(), "TorsoRightArm"}})
     {
-        if (!std::filesystem::exists(file))
-            continue;
         const RoundTrip r = roundTrips(solver, file, set, 200, 20, 0.1, 1e-3);
         EXPECT_GE(r.solved, 199) << file << ": " << r.solved << "/" << r.total;
     }

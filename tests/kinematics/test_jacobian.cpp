@@ -93,35 +93,39 @@ void expectChainUpdateMatchesReference(const std::string& file, const std::strin
     }
 }
 
-TEST(ChainUpdate, MatchesPlainCompositionOnFourRobots)
+TEST(ChainUpdate, MatchesPlainCompositionOnTheDemoArm)
 {
     expectChainUpdateMatchesReference(projectDataPath("robots/demo_arm/demo_arm.xml"), "Arm");
-    for (const auto& [file, set] : {std::pair<std::string, std::string>{sharedPath("bench/robots/panda.xml"), "Arm"},
-                                    {sharedPath("bench/robots/ur5.xml"), "Arm"},
-                                    {sharedPath("data/simox/robots/ArmarIII/ArmarIII.xml"), "TorsoRightArm"}})
-    {
-        if (std::filesystem::exists(file))
-            expectChainUpdateMatchesReference(file, set);
-    }
+}
+
+TEST(ChainUpdate, MatchesPlainCompositionOnPandaUr5AndArmar)
+{
+    const std::pair<std::string, std::string> robots[] = {
+        {"bench/robots/panda.xml", "Arm"}, {"bench/robots/ur5.xml", "Arm"},
+        {"data/simox/robots/ArmarIII/ArmarIII.xml", "TorsoRightArm"}};
+    for (const auto& [file, set] : robots)
+        SIMOX_REQUIRE_SHARED(file);
+    for (const auto& [file, set] : robots)
+        expectChainUpdateMatchesReference(sharedPath(file).string(), set);
 }
 
 TEST(Jacobian, PandaMatchesFiniteDifferences)
 {
-    SIMOX_SKIP_IF_MISSING(sharedPath("bench/robots/panda.xml"));
-    expectJacobianMatchesFiniteDifferences(sharedPath("bench/robots/panda.xml"), "Arm");
+    SIMOX_REQUIRE_SHARED("bench/robots/panda.xml");
+    expectJacobianMatchesFiniteDifferences(sharedPath("bench/robots/panda.xml").string(), "Arm");
 }
 
 TEST(Jacobian, Ur5MatchesFiniteDifferences)
 {
-    SIMOX_SKIP_IF_MISSING(sharedPath("bench/robots/ur5.xml"));
-    expectJacobianMatchesFiniteDifferences(sharedPath("bench/robots/ur5.xml"), "Arm");
+    SIMOX_REQUIRE_SHARED("bench/robots/ur5.xml");
+    expectJacobianMatchesFiniteDifferences(sharedPath("bench/robots/ur5.xml").string(), "Arm");
 }
 
 TEST(Jacobian, ArmarIIITorsoRightArmMatchesFiniteDifferences)
 {
-    const std::string file = sharedPath("data/simox/robots/ArmarIII/ArmarIII.xml");
-    SIMOX_SKIP_IF_MISSING(file);
-    expectJacobianMatchesFiniteDifferences(file, "TorsoRightArm");
+    SIMOX_REQUIRE_SHARED("data/simox/robots/ArmarIII/ArmarIII.xml");
+    expectJacobianMatchesFiniteDifferences(sharedPath("data/simox/robots/ArmarIII/ArmarIII.xml").string(),
+                                           "TorsoRightArm");
 }
 
 TEST(Jacobian, DemoArmMatchesFiniteDifferences)

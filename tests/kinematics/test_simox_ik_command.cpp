@@ -38,8 +38,8 @@ std::string targetArgument(const Pose& pose)
 
 TEST(SimoxIkCommand, SolutionsReachTheTargetByFk)
 {
-    const std::string file = sharedPath("bench/robots/panda.xml");
-    SIMOX_SKIP_IF_MISSING(file);
+    SIMOX_REQUIRE_SHARED("bench/robots/panda.xml");
+    const std::string file = sharedPath("bench/robots/panda.xml").string();
     const auto m = loadStructure(file);
     const model::NodeSetSpec* set = m->findNodeSet("Arm");
     ASSERT_NE(set, nullptr);

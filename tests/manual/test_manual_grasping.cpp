@@ -53,10 +53,8 @@ class ManualGraspPlanning : public ::testing::TestWithParam<Case>
     void SetUp() override
     {
         SIMOX_REQUIRE_SHARED("data/simox/robots/ArmarIII/ArmarIII.xml");
-        if (!simox::plugin::discoverPlugins(simox::plugin::Config())
-                 .contains("mesh-loader", "coin"))
-            GTEST_SKIP() << "the coin mesh-loader plugin is not built (ArmarIII and the "
-                            "objects are .iv / .wrl files)";
+        const simox::plugin::PluginRegistry registry = simox::plugin::discoverPlugins(simox::plugin::Config());
+        SIMOX_REQUIRE_PLUGIN(registry, "mesh-loader", "coin", "ArmarIII and the objects are .iv / .wrl files");
     }
 };
 

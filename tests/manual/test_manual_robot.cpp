@@ -507,27 +507,9 @@ TEST(ManualEndEffector, CloseActors)
     VirtualRobot::ObstaclePtr obstacle = VirtualRobot::Obstacle::createBox(30.0f, 30.0f, 30.0f);
     obstacle->setGlobalPose(translation(400, 0, 464));
 
-    std::vector<VirtualRobot::EndEffector::ContactInfo> contacts;
-    try
-    {
-        contacts = eef->closeActors(obstacle);
-    }
-    catch (const VirtualRobotException& e)
-    {
-        // closeActors() needs collision checking, which the collision issue implements in
-        // parallel. Until it lands every overload throws VirtualRobotException ("... not
-        // available yet"); this branch asserts exactly that and is to be removed then.
-        const std::string what = e.what();
-        ASSERT_NE(what.find("not available yet"), std::string::npos) << what;
-        EXPECT_THROW(eef->closeActors(), VirtualRobotException);
-        auto set = std::make_shared<VirtualRobot::SceneObjectSet>("Obstacles");
-        set->addSceneObject(obstacle);
-        EXPECT_THROW(eef->closeActors(set), VirtualRobotException);
-        std::cout << "closeActors is not available yet: " << what << std::endl;
-        return;
-    }
-    // Implemented: the fingers stop on the box, so there are contacts, all with the box, all on
-    // hand nodes, and the actor joints have left their open position 0.
+    const std::vector<VirtualRobot::EndEffector::ContactInfo> contacts = eef->closeActors(obstacle);
+    // The fingers stop on the box, so there are contacts, all with the box, all on hand nodes,
+    // and the actor joints have left their open position 0.
     ASSERT_FALSE(contacts.empty());
     const VirtualRobot::RobotNodeSetPtr hand = robot->getRobotNodeSet("HandColModel");
     for (const auto& c : contacts)

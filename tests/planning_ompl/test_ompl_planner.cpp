@@ -12,6 +12,7 @@
 #include <simox/plugin/plugin_registry.hpp>
 
 #include <gtest/gtest.h>
+#include <skip_policy.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -54,7 +55,7 @@ std::shared_ptr<Planner> ompl(const std::string& algorithm)
     do                                                                                             \
     {                                                                                              \
         if (!SIMOX_HAVE_OMPL_PLUGIN)                                                               \
-            GTEST_SKIP() << "the ompl plugin is not built (OMPL not found)";                       \
+            SIMOX_SKIP_OR_FAIL("the ompl plugin is not built (OMPL not found)");                  \
     } while (false)
 
 std::string errorOf(const std::function<void()>& call)

@@ -58,3 +58,10 @@ add_test(NAME sdk_out_of_tree COMMAND ${CMAKE_COMMAND}
   -DSANITIZE=${SIMOX_SANITIZE}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_out_of_tree.cmake)
 set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 600 LABELS sdk RUN_SERIAL TRUE)
+
+# Every plugin this build includes loads (tests/support/skip_policy.hpp); they are built first.
+simox_add_test(test_built_plugins ENGINE_ONLY SOURCES test_built_plugins.cpp)
+get_property(simox_built_plugin_targets GLOBAL PROPERTY SIMOX_BUILT_PLUGIN_TARGETS)
+if(simox_built_plugin_targets)
+  add_dependencies(test_built_plugins ${simox_built_plugin_targets})
+endif()

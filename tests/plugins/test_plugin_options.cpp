@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <skip_policy.hpp>
 #include <simox/collision/collision_backend.hpp>
 #include <simox/collision/pqp_backend.hpp>
 #include <simox/core/exception.hpp>
@@ -248,8 +249,7 @@ TEST(PluginOptions, LmWithMaxIterationsOneFromTomlFailsATargetItSolvesByDefault)
 {
     const plugin::Config none;
     plugin::PluginRegistry registry = plugin::discoverPlugins(none);
-    if (!registry.contains("ik-solver", "lm"))
-        GTEST_SKIP() << "the lm plugin is not built";
+    SIMOX_REQUIRE_PLUGIN(registry, "ik-solver", "lm", "the solver under test");
     ArmProblem arm;
     const ik::IkResult solved =
         plugin::createConfigured<ik::IkSolverPlugin>(registry, none, "lm")->solve(arm.problem);
@@ -309,8 +309,7 @@ TEST(PluginOptions, BulletMarginFromTomlMakesNearObjectsCollide)
 {
     const plugin::Config none;
     plugin::PluginRegistry registry = plugin::discoverPlugins(none);
-    if (!registry.contains("collision", "bullet"))
-        GTEST_SKIP() << "the bullet plugin is not built";
+    SIMOX_REQUIRE_PLUGIN(registry, "collision", "bullet", "the backend under test");
     const auto file = writeConfig("bullet.toml", "[collision]\nbackend = \"bullet\"\n"
                                                  "[collision.bullet]\nmargin = 5\n");
     auto check = [&](const plugin::Config& config)
@@ -335,8 +334,7 @@ TEST(PluginOptions, FclNativePrimitivesFromTomlSwitchesToTessellatedShapes)
 {
     const plugin::Config none;
     plugin::PluginRegistry registry = plugin::discoverPlugins(none);
-    if (!registry.contains("collision", "fcl"))
-        GTEST_SKIP() << "the fcl plugin is not built";
+    SIMOX_REQUIRE_PLUGIN(registry, "collision", "fcl", "the backend under test");
     auto gap = [&](const plugin::Config& config)
     {
         const auto backend =

@@ -170,7 +170,9 @@ TEST(OsgRobots, ArmarIIIFullAndCollisionRenderAndTheLeftShoulderMovesTheLeftArm)
     {
         // Its meshes are Open Inventor files: without an .iv mesh loader (the coin plugin) the
         // robot loads without geometry (with warnings) and there is nothing to draw.
-        GTEST_SKIP() << "ArmarIII has no meshes here: no .iv mesh loader (coin plugin) in this build";
+        ASSERT_FALSE(simox::test::pluginBuilt("mesh-loader", "coin"))
+            << "the coin mesh-loader plugin is part of this build, yet ArmarIII loaded without meshes";
+        SIMOX_SKIP_OR_FAIL("ArmarIII has no meshes here: no .iv mesh loader (coin plugin) in this build");
     }
     ASSERT_GT(full.meshes.size(), 30u);
     const Camera camera = frameBox(bounds(full), double(kWidth) / kHeight);

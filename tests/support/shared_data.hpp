@@ -1,6 +1,9 @@
 #pragma once
 // Locating ../shared (robots, objects, benchmark problems) from tests. When it is absent
-// (a user's fresh clone) tests that need it skip with a message naming what is missing.
+// (a user's fresh clone) tests that need it skip with a message naming what is missing; under
+// CI with ../shared present (and every plugin built) a missing file fails (skip_policy.hpp).
+
+#include "skip_policy.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,11 +22,12 @@ inline std::filesystem::path sharedPath(const std::string& relative) { return sh
 
 } // namespace simox::test
 
-/// Skips the current test when the given path below ../shared does not exist.
+/// Skips the current test when the given path below ../shared does not exist (fails instead
+/// under SIMOX_SKIP_OR_FAIL's rule). `relative` is below ../shared, or an absolute path there.
 #define SIMOX_REQUIRE_SHARED(relative)                                                             \
     do                                                                                             \
     {                                                                                              \
         if (!std::filesystem::exists(::simox::test::sharedPath(relative)))                         \
-            GTEST_SKIP() << "missing " << ::simox::test::sharedPath(relative).string()             \
-                         << " (the shared data folder ../shared is not present)";                 \
+            SIMOX_SKIP_OR_FAIL("missing " << ::simox::test::sharedPath(relative).string()          \
+                                          << " (../shared is not present, or lacks it)");          \
     } while (false)

@@ -5,7 +5,6 @@
 
 #include <simox/core/exception.hpp>
 #include <algorithm>
-#include <chrono>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <random>
@@ -59,20 +58,6 @@ bool parsesOrThrows(const std::string& text)
         return false;
     }
 }
-
-// Timing bounds mean nothing in instrumented builds.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kInstrumented = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) ||                         \
-    __has_feature(memory_sanitizer)
-constexpr bool kInstrumented = true;
-#else
-constexpr bool kInstrumented = false;
-#endif
-#else
-constexpr bool kInstrumented = false;
-#endif
 
 } // namespace
 
@@ -679,7 +664,8 @@ TEST(XmlDocumentRobustness, EmbeddedNulBytes)
     expectError(std::string("<a\0/>", 5), "expected '>' to close <a>", 1);
 }
 
-TEST(XmlDocumentRobustness, ParsesLargeDocumentQuickly)
+// How fast it parses is measured by benchmarks/bench_xml_parse (docs/benchmarks.md), not here.
+TEST(XmlDocumentRobustness, ParsesALargeDocument)
 {
     // About 680 KB in the style of a robot file.
     std::string text = "<?xml version='1.0'?>\n<Robot Type='Big' RootNode='n0'>\n";
@@ -697,20 +683,10 @@ TEST(XmlDocumentRobustness, ParsesLargeDocumentQuickly)
     text += "</Robot>\n";
     ASSERT_GT(text.size(), 500000u);
 
-    double best = 1e9;
-    for (int i = 0; i < 5; ++i)
-    {
-        const auto start = std::chrono::steady_clock::now();
-        Document doc = parse(text);
-        const auto stop = std::chrono::steady_clock::now();
-        ASSERT_EQ(doc.root().children().size(), 2000u);
-        best = std::min(best, std::chrono::duration<double, std::milli>(stop - start).count());
-    }
-    RecordProperty("best_ms", std::to_string(best));
-    if (kInstrumented)
-        GTEST_SKIP() << "sanitized build: " << best << " ms, not checked";
-    // The target is well under 5 ms; the bound is loose because the machine may be loaded.
-    EXPECT_LT(best, 25.0) << "parsing " << text.size() << " bytes took " << best << " ms";
+    const Document doc = parse(text);
+    ASSERT_EQ(doc.root().children().size(), 2000u);
+    EXPECT_EQ(doc.root().children().back()->attribute("name")->value, "n1999");
+    EXPECT_EQ(doc.root().children().back()->line(), 1 + 1 + 1999 * 11 + 1 + 1);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -815,38 +791,4 @@ TEST(XmlDocumentShared, NestedCommentScenesParse)
     }
 }
 
-// Best of five parses of a shared file, in milliseconds.
-double bestParseMs(const std::string& relative)
-{
-    const std::string path = simox::test::sharedPath(relative).string();
-    std::ifstream in(path, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    double best = 1e9;
-    for (int i = 0; i < 5; ++i)
-    {
-        const auto start = std::chrono::steady_clock::now();
-        Document doc = Document::parse(text, path);
-        const auto stop = std::chrono::steady_clock::now();
-        EXPECT_FALSE(doc.root().name().empty());
-        best = std::min(best, std::chrono::duration<double, std::milli>(stop - start).count());
-    }
-    ::testing::Test::RecordProperty(std::filesystem::path(relative).filename().string() + "_ms",
-                                    std::to_string(best));
-    return best;
-}
-
-TEST(XmlDocumentShared, ShippedFilesParseFast)
-{
-    const std::string armar = "data/simox/robots/ArmarIII/ArmarIII.xml";
-    const std::string grasps = "data/simox/objects/ArmarIII/WaterBottle_RightHand_1000.xml";
-    SIMOX_REQUIRE_SHARED(armar);
-    SIMOX_REQUIRE_SHARED(grasps);
-    const double armarMs = bestParseMs(armar);
-    const double graspsMs = bestParseMs(grasps); // 1.1 MB of grasp poses
-    if (kInstrumented)
-        GTEST_SKIP() << "sanitized build: " << armarMs << " / " << graspsMs << " ms, not checked";
-    // Targets: well under 5 ms for robot files; the bound for the big grasp file is loose since
-    // the machine may be loaded. The measured values are recorded as test properties.
-    EXPECT_LT(armarMs, 5.0);
-    EXPECT_LT(graspsMs, 25.0);
-}
+// Parse times of the shared files: benchmarks/bench_xml_parse (docs/benchmarks.md).
