@@ -1,4 +1,5 @@
 #include "shared_data.hpp"
+#include "temp_dir.hpp"
 
 #include <simox/geometry/bounding_box.hpp>
 #include <simox/geometry/load_geometry.hpp>
@@ -12,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+
+#include <sys/stat.h>
 
 using namespace simox::geometry;
 
@@ -129,6 +132,26 @@ TEST(ObjLoader, BadFilesThrowNamingTheFileAndLine)
     EXPECT_NE(range.find("out of range"), std::string::npos) << range;
     const std::string nonfinite = loadError(mesh("nonfinite.obj"));
     EXPECT_NE(nonfinite.find("nonfinite.obj:3"), std::string::npos) << nonfinite;
+}
+
+// A material library that is not a regular file (an endless /dev/zero, a FIFO nobody writes) is
+// refused before it is read, with a warning; the mesh loads with the default material.
+TEST(ObjLoader, MaterialLibraryThatIsNotARegularFileIsAWarning)
+{
+    const simox::test::TempDir dir;
+    ASSERT_EQ(::mkfifo((dir.path / "fifo.mtl").c_str(), 0600), 0);
+    for (const std::string& library : {std::string("/dev/zero"), (dir.path / "fifo.mtl").string(), dir.path.string()})
+    {
+        SCOPED_TRACE(library);
+        const std::string file =
+            dir.write("tri.obj", "mtllib " + library + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n");
+        const MeshLoadResult r = ObjLoader().load(file);
+        EXPECT_EQ(r.mesh.numberOfTriangles(), 1u);
+        ASSERT_FALSE(r.warnings.empty());
+        EXPECT_EQ(r.warnings[0].line, 1);
+        EXPECT_NE(r.warnings[0].message.find(library + ": not a regular file"), std::string::npos)
+            << r.warnings[0].message;
+    }
 }
 
 TEST(MeshLoaderSet, FormatComesFromTheHeaderNotTheExtension)
