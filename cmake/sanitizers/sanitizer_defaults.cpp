@@ -7,11 +7,31 @@ extern "C" __attribute__((visibility("default"))) const char* __asan_default_opt
     return "suppressions=" SIMOX_ASAN_SUPPRESSIONS;
 }
 
-// Coin3D allocates field instances at SoDB::init that it never frees (a third-party leak).
-// OMPL 1.5's LazyPRM::solve clones states it never frees (seen with fast_unwind_on_malloc=0:
-// cloneState <- LazyPRM::solve; the only OMPL planner of the plugin's tests that leaks). The
-// fast unwinder stops inside libompl, so the whole library is named.
-extern "C" __attribute__((visibility("default"))) const char* __lsan_default_suppressions()
+// LeakSanitizer's suppressions: cmake/sanitizers/lsan.supp (each entry with its reason), beside
+// asan.supp. The hook runs while the sanitizer starts, before shadow memory exists: it allocates
+// nothing and is not instrumented.
+extern "C" __attribute__((visibility("default"), no_sanitize_address, no_sanitize("undefined"))) const char*
+__lsan_default_options()
 {
-    return "leak:libCoin.so\nleak:libompl.so\n";
+    static char options[4096] = "";
+    if (options[0] == '\0')
+    {
+        const char prefix[] = "suppressions=";
+        const char* asan = SIMOX_ASAN_SUPPRESSIONS; // ".../cmake/sanitizers/asan.supp"
+        unsigned n = 0;
+        for (const char* c = prefix; *c != '\0' && n + 1 < sizeof options; ++c)
+            options[n++] = *c;
+        const unsigned start = n;
+        for (const char* c = asan; *c != '\0' && n + 1 < sizeof options; ++c)
+            options[n++] = *c;
+        options[n] = '\0';
+        // ".../asan.supp" -> ".../lsan.supp"
+        for (unsigned i = n; i > start; --i)
+            if (options[i - 1] == '/')
+            {
+                options[i] = 'l';
+                break;
+            }
+    }
+    return options;
 }
