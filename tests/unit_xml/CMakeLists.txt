@@ -1,1 +1,2 @@
 simox_add_test(test_xml_document SOURCES test_xml_document.cpp)
+simox_add_test(test_xml_text_checks SOURCES test_xml_text_checks.cpp ENGINE_ONLY)

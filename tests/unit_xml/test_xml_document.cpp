@@ -369,12 +369,12 @@ TEST(XmlDocument, CaseFoldingIsAsciiOnly)
     EXPECT_NE(doc.root().attribute("\xC3\xA4"), nullptr);
 }
 
-TEST(XmlDocument, FirstOfDuplicateAttributesWins)
+// rapidxml kept every duplicate and lookups returned the first: the second was silently ignored
+// (issue 18). Lookups ignore case, so names differing only in case are duplicates too.
+TEST(XmlDocument, DuplicateAttributesAreRefused)
 {
-    Document doc = parse("<a x='1' X='2' x='3'/>");
-    EXPECT_EQ(doc.root().attributes().size(), 3u);
-    EXPECT_EQ(doc.root().attribute("x")->value, "1");
-    EXPECT_EQ(doc.root().attributeExact("X")->value, "2");
+    expectError("<a x='1' X='2' x='3'/>", "attribute 'X' given twice in <a> (first 'x' on line 1)", 1);
+    expectError("<a x='1'\n x='3'/>", "attribute 'x' given twice in <a> (first 'x' on line 1)", 2);
 }
 
 TEST(XmlDocument, NamesWithPunctuation)
@@ -658,10 +658,12 @@ TEST(XmlDocumentRobustness, RandomBytesAndMarkupSoup)
 
 TEST(XmlDocumentRobustness, EmbeddedNulBytes)
 {
-    Document doc = parse(std::string("<a v='x\0y'>p\0q</a>", 18));
-    EXPECT_EQ(doc.root().attribute("v")->value, std::string("x\0y", 3));
-    EXPECT_EQ(doc.root().text(), std::string("p\0q", 3));
-    expectError(std::string("<a\0/>", 5), "expected '>' to close <a>", 1);
+    // Refused wherever they are (issue 18): no NUL reaches a name, a value or JSON output.
+    const std::string nul = "NUL byte at byte offset ";
+    const std::string why = ": an XML file holds no NUL characters (is it a binary or a UTF-16 file?)";
+    expectError(std::string("<a v='x\0y'>p\0q</a>", 18), nul + "7" + why, 1);
+    expectError(std::string("<a>\n<b/>p\0q</a>", 15), nul + "9" + why, 2);
+    expectError(std::string("<a\0/>", 5), nul + "2" + why, 1);
 }
 
 // How fast it parses is measured by benchmarks/bench_xml_parse (docs/benchmarks.md), not here.

@@ -3,7 +3,9 @@
 #include <array>
 #include <boost/dll/shared_library.hpp>
 #include <boost/system/system_error.hpp>
+#include <cstdint>
 #include <dlfcn.h>
+#include <elf.h>
 #include <fstream>
 #include <mutex>
 #include <simox/core/version.hpp>
@@ -26,6 +28,70 @@ bool hasElfHeader(const std::filesystem::path& file)
     std::array<char, 4> magic{};
     in.read(magic.data(), magic.size());
     return in.gcount() == 4 && magic == std::array<char, 4>{'\x7f', 'E', 'L', 'F'};
+}
+
+template <class T> bool readAt(std::ifstream& in, std::uint64_t offset, T& value)
+{
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(offset));
+    in.read(reinterpret_cast<char*>(&value), sizeof(T));
+    return static_cast<std::size_t>(in.gcount()) == sizeof(T);
+}
+
+/// Why the dynamic loader must not map `file`, or "" when its ELF headers fit in it. dlopen maps
+/// a library by its program headers without checking them against the file's size, and the
+/// first touch of a page beyond the end of a truncated file is a SIGBUS, not an error code.
+/// Checked: the ELF header (class and byte order of this machine, a shared object), every
+/// program header and every segment's file range, and the section header table.
+std::string elfProblem(const std::filesystem::path& file, std::uintmax_t size)
+{
+    std::ifstream in(file, std::ios::binary);
+    Elf64_Ehdr header{};
+    if (!readAt(in, 0, header))
+        return "truncated ELF file: " + std::to_string(size) + " bytes, shorter than an ELF header";
+    if (header.e_ident[EI_CLASS] != ELFCLASS64)
+        return "not a 64-bit ELF library (wrong ELF class)";
+    const bool littleEndian = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
+    if (header.e_ident[EI_DATA] != (littleEndian ? ELFDATA2LSB : ELFDATA2MSB))
+        return "an ELF file of the other byte order";
+    if (header.e_type != ET_DYN)
+        return "an ELF file that is not a shared library (e_type " + std::to_string(header.e_type) +
+               ")";
+    auto within = [size](std::uint64_t offset, std::uint64_t length)
+    { return offset <= size && length <= size - offset; };
+    const std::string cut = "truncated ELF file (" + std::to_string(size) + " bytes): ";
+    if (header.e_phnum == 0 || header.e_phentsize != sizeof(Elf64_Phdr))
+        return "an ELF file without valid program headers";
+    if (!within(header.e_phoff, std::uint64_t(header.e_phnum) * sizeof(Elf64_Phdr)))
+        return cut + "its program headers end beyond the end of the file";
+    for (std::uint16_t i = 0; i < header.e_phnum; ++i)
+    {
+        Elf64_Phdr segment{};
+        if (!readAt(in, header.e_phoff + std::uint64_t(i) * sizeof(Elf64_Phdr), segment))
+            return cut + "program header " + std::to_string(i) + " cannot be read";
+        if ((segment.p_type == PT_LOAD || segment.p_type == PT_DYNAMIC) &&
+            !within(segment.p_offset, segment.p_filesz))
+            return cut + "segment " + std::to_string(i) + " (bytes " +
+                   std::to_string(segment.p_offset) + ".." +
+                   std::to_string(segment.p_offset + segment.p_filesz) +
+                   ") ends beyond the end of the file";
+    }
+    if (header.e_shnum != 0)
+    {
+        if (header.e_shentsize != sizeof(Elf64_Shdr))
+            return "an ELF file with a malformed section header table";
+        if (!within(header.e_shoff, std::uint64_t(header.e_shnum) * sizeof(Elf64_Shdr)))
+            return cut + "its section headers end beyond the end of the file";
+        for (std::uint16_t i = 0; i < header.e_shnum; ++i)
+        {
+            Elf64_Shdr section{};
+            if (!readAt(in, header.e_shoff + std::uint64_t(i) * sizeof(Elf64_Shdr), section))
+                return cut + "section header " + std::to_string(i) + " cannot be read";
+            if (section.sh_type != SHT_NOBITS && !within(section.sh_offset, section.sh_size))
+                return cut + "section " + std::to_string(i) + " ends beyond the end of the file";
+        }
+    }
+    return {};
 }
 
 /// Boost.DLL resets dlerror() on failure, so ask the loader again for its own words.
@@ -160,6 +226,12 @@ PluginInfo PluginRegistry::loadLibrary(const std::filesystem::path& file)
         return refuse("not a file");
     if (!hasElfHeader(canonical))
         return refuse("not a loadable library: the file is not a shared library (no ELF header)");
+    // Checked before dlopen, which would map a cut-short file and die of SIGBUS reading it.
+    const std::uintmax_t size = std::filesystem::file_size(canonical, error);
+    if (error)
+        return refuse("not a loadable library: its size cannot be read (" + error.message() + ")");
+    if (std::string problem = elfProblem(canonical, size); !problem.empty())
+        return refuse("not a loadable library: " + problem);
     try
     {
         entry.library = std::make_shared<boost::dll::shared_library>(

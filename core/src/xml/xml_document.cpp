@@ -206,6 +206,9 @@ class Parser
 
   private:
     int lineAt(const char* pos);
+    /// Refuses what is not UTF-8 text: UTF-16/32, another declared encoding, NUL bytes,
+    /// malformed UTF-8 sequences (which would otherwise reach names and JSON output).
+    void checkEncoding();
     [[noreturn]] void fail(const char* pos, const std::string& reason);
     [[noreturn]] void failAtLine(int line, const std::string& reason);
 
@@ -283,6 +286,7 @@ std::unique_ptr<Element> Parser::run()
 {
     document_ = std::make_unique<Element>();
     document_->file_ = file_;
+    checkEncoding();
 
     while (p_ < end_)
     {
@@ -364,6 +368,114 @@ std::unique_ptr<Element> Parser::run()
     if (document_->children_.empty())
         fail(end_, "no element in document");
     return std::move(document_);
+}
+
+namespace
+{
+
+/// Length of the well-formed UTF-8 sequence at p (1..4), or 0 when it is not one (overlong
+/// forms, surrogates and code points above U+10FFFF included).
+std::size_t utf8SequenceLength(const unsigned char* p, const unsigned char* end)
+{
+    const unsigned char c = p[0];
+    if (c < 0x80)
+        return 1;
+    auto continuation = [&](std::size_t i) { return p + i < end && (p[i] & 0xC0) == 0x80; };
+    if (c >= 0xC2 && c <= 0xDF)
+        return continuation(1) ? 2 : 0;
+    if (c >= 0xE0 && c <= 0xEF)
+    {
+        if (!continuation(1) || !continuation(2))
+            return 0;
+        if ((c == 0xE0 && p[1] < 0xA0) || (c == 0xED && p[1] >= 0xA0))
+            return 0;
+        return 3;
+    }
+    if (c >= 0xF0 && c <= 0xF4)
+    {
+        if (!continuation(1) || !continuation(2) || !continuation(3))
+            return 0;
+        if ((c == 0xF0 && p[1] < 0x90) || (c == 0xF4 && p[1] >= 0x90))
+            return 0;
+        return 4;
+    }
+    return 0;
+}
+
+std::string hexByte(unsigned char c)
+{
+    static const char* const digits = "0123456789ABCDEF";
+    return std::string("0x") + digits[c >> 4] + digits[c & 0xF];
+}
+
+} // namespace
+
+void Parser::checkEncoding()
+{
+    const auto* u = reinterpret_cast<const unsigned char*>(p_);
+    const std::size_t n = static_cast<std::size_t>(end_ - p_);
+    const char* const convert = "; Simox XML files are UTF-8 (convert it, e.g. iconv -f ";
+    // Byte order marks and the NUL-interleaved "<?" of a UTF-16/32 file without one.
+    if (n >= 4 && ((u[0] == 0xFF && u[1] == 0xFE && u[2] == 0 && u[3] == 0) ||
+                   (u[0] == 0 && u[1] == 0 && u[2] == 0xFE && u[3] == 0xFF)))
+        failAtLine(1, std::string("the file is UTF-32 (it begins with a UTF-32 byte order mark)") +
+                          convert + "UTF-32 -t UTF-8)");
+    if (n >= 2 && ((u[0] == 0xFF && u[1] == 0xFE) || (u[0] == 0xFE && u[1] == 0xFF) ||
+                   (n >= 4 && u[0] == '<' && u[1] == 0 && u[2] != 0 && u[3] == 0) ||
+                   (n >= 4 && u[0] == 0 && u[1] == '<' && u[2] == 0 && u[3] != 0)))
+        failAtLine(1, std::string("the file is UTF-16 (") +
+                          (u[0] == 0xFF || u[0] == 0xFE ? "it begins with a UTF-16 byte order mark"
+                                                        : "every other byte is NUL") +
+                          ")" + convert + "UTF-16 -t UTF-8)");
+    // The declaration's encoding: only UTF-8 (and its subset ASCII) is read.
+    if (startsWith(p_, end_, "<?xml") && n > 5 && isSpace(p_[5]))
+    {
+        const std::string_view text(p_, n);
+        const std::size_t close = text.find("?>");
+        const std::string_view declaration = text.substr(0, close);
+        const std::size_t key = declaration.find("encoding");
+        if (key != std::string_view::npos)
+        {
+            std::size_t q = key + 8;
+            while (q < declaration.size() && (isSpace(declaration[q]) || declaration[q] == '='))
+                ++q;
+            if (q < declaration.size() && (declaration[q] == '"' || declaration[q] == '\''))
+            {
+                const char quote = declaration[q];
+                const std::size_t stop = declaration.find(quote, q + 1);
+                const std::string_view name = declaration.substr(
+                    q + 1, stop == std::string_view::npos ? 0 : stop - q - 1);
+                if (!equalsIgnoreCase(name, "UTF-8") && !equalsIgnoreCase(name, "UTF8") &&
+                    !equalsIgnoreCase(name, "US-ASCII") && !equalsIgnoreCase(name, "ASCII"))
+                    fail(p_ + key, "the XML declaration names the encoding '" + shown(name) + "'" +
+                                       convert + shown(name) + " -t UTF-8)");
+            }
+        }
+    }
+    if (const void* nul = std::memchr(p_, '\0', n))
+    {
+        const char* at = static_cast<const char*>(nul);
+        fail(at, "NUL byte at byte offset " + std::to_string(at - begin_) +
+                     ": an XML file holds no NUL characters (is it a binary or a UTF-16 file?)");
+    }
+    const auto* end = u + n;
+    for (const unsigned char* q = u; q < end;)
+    {
+        if (*q < 0x80)
+        {
+            ++q;
+            continue;
+        }
+        const std::size_t length = utf8SequenceLength(q, end);
+        if (length == 0)
+        {
+            const char* at = reinterpret_cast<const char*>(q);
+            fail(at, "invalid UTF-8 (byte " + hexByte(*q) + " at byte offset " +
+                         std::to_string(at - begin_) +
+                         ")" + convert + "ISO-8859-1 -t UTF-8 if it is Latin-1)");
+        }
+        q += length;
+    }
 }
 
 void Parser::skipPast(std::string_view terminator, std::size_t from, const char* what)
@@ -448,8 +560,16 @@ void Parser::parseStartTag()
         const char* attrStart = p_;
         while (p_ < end_ && isAttributeNameChar(*p_))
             ++p_;
+        const std::string_view attrName(attrStart, static_cast<std::size_t>(p_ - attrStart));
+        // Attributes are looked up ignoring case: a second one of the same name would be
+        // silently ignored (the first wins), so it is an error.
+        for (const Attribute& earlier : attributes_)
+            if (equalsIgnoreCase(earlier.name, attrName))
+                fail(attrStart, "attribute '" + shown(attrName) + "' given twice in <" +
+                                    shown(e->name_) + "> (first '" + shown(earlier.name) +
+                                    "' on line " + std::to_string(earlier.line) + ")");
         Attribute& attr = attributes_.emplace_back();
-        attr.name.assign(attrStart, static_cast<std::size_t>(p_ - attrStart));
+        attr.name.assign(attrName.data(), attrName.size());
         attr.line = lineAt(attrStart);
 
         while (p_ < end_ && isSpace(*p_))
