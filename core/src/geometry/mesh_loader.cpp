@@ -1,3 +1,4 @@
+#include <simox/core/input_file.hpp>
 #include <simox/geometry/mesh_loader.hpp>
 
 #include <simox/core/exception.hpp>
@@ -18,7 +19,7 @@ MeshFileHeader MeshFileHeader::read(const std::filesystem::path& path)
     if (!std::filesystem::exists(status))
         throw simox::Exception(path.string() + ": mesh file does not exist");
     if (!std::filesystem::is_regular_file(status))
-        throw simox::Exception(path.string() + ": not a regular file");
+        throw simox::Exception(path.string() + ": " + whyNotARegularFile(path));
     MeshFileHeader header;
     header.path = path;
     header.fileSize = std::filesystem::file_size(path, error);

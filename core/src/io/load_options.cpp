@@ -1,10 +1,19 @@
 #include <simox/io/load_options.hpp>
 
+#include <simox/core/input_file.hpp>
 #include <system_error>
 
 namespace simox::io
 {
 namespace fs = std::filesystem;
+
+std::string dataFileNotFoundReason(const std::string& name)
+{
+    std::error_code ec;
+    if (!name.empty() && fs::exists(name, ec))
+        return whyNotARegularFile(name);
+    return "no such file (also searched the data paths)";
+}
 
 std::optional<fs::path> findDataFile(const std::string& name, const std::vector<fs::path>& dataPaths)
 {

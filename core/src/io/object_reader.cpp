@@ -296,7 +296,7 @@ ObjectSpec loadObject(const std::filesystem::path& file, ObjectKind kind, const 
     if (!resolved)
         throw simox::Exception(file.string(), 0,
                                std::string("cannot open ") + rootTagOf(kind) +
-                                   " file: no such file (also searched the data paths)");
+                                   " file: " + dataFileNotFoundReason(file.string()));
     const simox::xml::Document document = simox::xml::Document::parseFile(resolved->string());
     return readObject(document, resolved->parent_path().string(), resolved->string(), kind, options);
 }

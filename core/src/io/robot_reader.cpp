@@ -329,19 +329,23 @@ void RobotReader::readJoint(const Element& e, Node& node)
             const bool length = unit.kind == UnitKind::Length;
             const double fallback = length ? 1000.0 : M_PI;
             if (c.attribute("lo"))
-                joint.limits.lo = requireNumber(c, "lo") * unit.factor;
+                joint.limits.lo = requireConverted(c, "lo", unit.factor);
             else
             {
                 warn(warnings_, c, "<Limits> of RobotNode <" + node.name + "> has no 'lo'");
                 joint.limits.lo = -fallback;
             }
             if (c.attribute("hi"))
-                joint.limits.hi = requireNumber(c, "hi") * unit.factor;
+                joint.limits.hi = requireConverted(c, "hi", unit.factor);
             else
             {
                 warn(warnings_, c, "<Limits> of RobotNode <" + node.name + "> has no 'hi'");
                 joint.limits.hi = fallback;
             }
+            // A joint whose lo is above hi would stick at one end whatever value it is given.
+            if (joint.limits.lo > joint.limits.hi)
+                fail(c, "<Limits> of RobotNode <" + node.name + ">: lo (" + formatNumber(joint.limits.lo) +
+                            ") is greater than hi (" + formatNumber(joint.limits.hi) + ")");
             if (const Attribute* limitless = c.attribute("limitless"); limitless && isTrue(limitless->value))
             {
                 joint.limits.limitless = true;
@@ -651,7 +655,7 @@ std::shared_ptr<const model::RobotModel> loadRobotModel(const std::filesystem::p
     const std::optional<std::filesystem::path> resolved = findDataFile(file.string(), options.dataPaths);
     if (!resolved)
         throw simox::Exception(file.string(), 0,
-                               "cannot open robot file: no such file (also searched the data paths)");
+                               "cannot open robot file: " + dataFileNotFoundReason(file.string()));
     const simox::xml::Document document = simox::xml::Document::parseFile(resolved->string());
     detail::RobotReader reader(withWarningSink(options));
     return reader.read(document, resolved->parent_path().string(), resolved->string());

@@ -39,16 +39,37 @@ class SceneReader
         scene_.name = name->value;
 
         std::vector<const Element*> sets, trajectories;
+        // Scenes look robots and objects up by name: a second one of a name would be unreachable.
+        std::vector<std::pair<std::string, int>> robotNames, objectNames;
+        auto unique = [](std::vector<std::pair<std::string, int>>& names, const Element& c,
+                         const std::string& given, const char* what)
+        {
+            for (const auto& [known, line] : names)
+                if (known == given)
+                    fail(c, "<" + c.name() + " name='" + given + "'>: the scene already has " + what +
+                                " of that name (line " + std::to_string(line) + ")");
+            names.emplace_back(given, c.line());
+        };
         for (const auto& cp : root.children())
         {
             const Element& c = *cp;
             if (c.is("robot"))
+            {
                 scene_.robots.push_back(readRobot(c));
+                unique(robotNames, c, scene_.robots.back().name, "a robot");
+            }
             else if (c.is("obstacle"))
+            {
                 scene_.obstacles.push_back(objects_.readElement(c, ObjectKind::Obstacle, context_));
+                unique(objectNames, c, scene_.obstacles.back().name, "an obstacle or manipulation object");
+            }
             else if (c.is("manipulationobject"))
+            {
                 scene_.manipulationObjects.push_back(
                     objects_.readElement(c, ObjectKind::ManipulationObject, context_));
+                unique(objectNames, c, scene_.manipulationObjects.back().name,
+                       "an obstacle or manipulation object");
+            }
             else if (c.is("sceneobjectset"))
                 sets.push_back(&c);
             else if (c.is("trajectory"))
@@ -377,7 +398,7 @@ SceneSpec loadScene(const std::filesystem::path& file, const LoadOptions& option
     const std::optional<fs::path> resolved = findDataFile(file.string(), options.dataPaths);
     if (!resolved)
         throw simox::Exception(file.string(), 0,
-                               "cannot open scene file: no such file (also searched the data paths)");
+                               "cannot open scene file: " + dataFileNotFoundReason(file.string()));
     const simox::xml::Document document = simox::xml::Document::parseFile(resolved->string());
     return readScene(document, resolved->parent_path().string(), options);
 }

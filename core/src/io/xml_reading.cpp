@@ -3,6 +3,7 @@
 #include <simox/core/exception.hpp>
 #include <simox/io/load_options.hpp>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -76,6 +77,9 @@ double parseNumber(const Element& e, const Attribute& a)
         ++i;
     double value = 0.0;
     const auto [end, ec] = std::from_chars(s.data() + i, s.data() + s.size(), value);
+    if (ec == std::errc::result_out_of_range)
+        fail(e, a, "attribute '" + a.name + "' of <" + e.name() + ">: the number '" + s +
+                       "' is out of range (a double holds magnitudes from about 2.2e-308 to 1.8e308)");
     if (ec != std::errc() || end == s.data() + i)
         fail(e, a, "attribute '" + a.name + "' of <" + e.name() + ">: expected a number, got '" + s + "'");
     if (!std::isfinite(value))
@@ -84,6 +88,21 @@ double parseNumber(const Element& e, const Attribute& a)
 }
 
 double requireNumber(const Element& e, std::string_view name) { return parseNumber(e, requireAttribute(e, name)); }
+
+double convertUnit(const Element& e, std::string_view attribute, double value, double factor)
+{
+    const double converted = value * factor;
+    if (!std::isfinite(converted))
+        fail(e, "attribute '" + std::string(attribute) + "' of <" + e.name() + ">: " + formatNumber(value) +
+                    " is out of range once converted to the internal unit (x" + formatNumber(factor) +
+                    " is not a finite number)");
+    return converted;
+}
+
+double requireConverted(const Element& e, std::string_view name, double factor)
+{
+    return convertUnit(e, name, requireNumber(e, name), factor);
+}
 
 double numberOr(const Element& e, std::string_view name, double fallback)
 {
@@ -242,6 +261,25 @@ Eigen::Matrix<double, N, N> parseRows(const Element& e)
     return m;
 }
 
+/// A matrix used as the rotation of a pose must be one: orthonormal (within 1e-3, what the
+/// digits written in Simox files give) with determinant +1. A matrix that scales, shears or
+/// mirrors would silently distort every pose computed from it; a singular one has no inverse.
+void checkRotation(const Element& c, const Eigen::Matrix3d& r)
+{
+    const double det = r.determinant();
+    if (!(std::abs(det) > 1e-6))
+        fail(c, "<" + c.name() + ">: the rotation part is singular (determinant " + formatNumber(det) +
+                    "); a pose needs a rotation matrix");
+    const double deviation = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    if (deviation > 1e-3)
+        fail(c, "<" + c.name() + ">: the rotation part is not orthonormal (it scales or shears: column lengths " +
+                    formatNumber(r.col(0).norm()) + ", " + formatNumber(r.col(1).norm()) + ", " +
+                    formatNumber(r.col(2).norm()) + "); a pose needs a rotation matrix");
+    if (det < 0)
+        fail(c, "<" + c.name() + ">: the rotation part mirrors (determinant " + formatNumber(det) +
+                    "); a pose needs a rotation matrix (determinant +1)");
+}
+
 simox::Pose parseTransformChild(const Element& c, const simox::WarningSink& warnings, bool& known)
 {
     known = true;
@@ -249,13 +287,14 @@ simox::Pose parseTransformChild(const Element& c, const simox::WarningSink& warn
     if (c.is("translation") || c.is("trans"))
     {
         const double f = lengthFactor(c);
-        p.translation() = Eigen::Vector3d(requireNumber(c, "x"), requireNumber(c, "y"), requireNumber(c, "z")) * f;
+        p.translation() =
+            Eigen::Vector3d(requireConverted(c, "x", f), requireConverted(c, "y", f), requireConverted(c, "z", f));
     }
     else if (c.is("rollpitchyaw") || c.is("rpy"))
     {
         const double f = singleUnit(c, UnitKind::Angle, true)->factor;
-        p.linear() = simox::math::rpyToRotation(requireNumber(c, "roll") * f, requireNumber(c, "pitch") * f,
-                                                requireNumber(c, "yaw") * f);
+        p.linear() = simox::math::rpyToRotation(requireConverted(c, "roll", f), requireConverted(c, "pitch", f),
+                                                requireConverted(c, "yaw", f));
     }
     else if (c.is("quaternion") || c.is("quat"))
     {
@@ -271,20 +310,32 @@ simox::Pose parseTransformChild(const Element& c, const simox::WarningSink& warn
     else if (c.is("matrix3x3"))
     {
         p.linear() = parseRows<3>(c);
+        checkRotation(c, p.linear());
     }
     else if (c.is("matrix4x4"))
     {
         const Eigen::Matrix4d m = parseRows<4>(c);
+        if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-9)
+            fail(c, "<" + c.name() + ">: the last row is (" + formatNumber(m(3, 0)) + " " + formatNumber(m(3, 1)) +
+                        " " + formatNumber(m(3, 2)) + " " + formatNumber(m(3, 3)) +
+                        "), expected (0 0 0 1) for a pose (a projective matrix is no pose)");
         p.linear() = m.block<3, 3>(0, 0);
-        p.translation() = m.block<3, 1>(0, 3) * lengthFactor(c);
+        checkRotation(c, p.linear());
+        const double f = lengthFactor(c);
+        p.translation() = m.block<3, 1>(0, 3) * f;
+        if (!p.translation().allFinite())
+            fail(c, "<" + c.name() + ">: the translation is out of range once converted to mm (x" + formatNumber(f) +
+                        " is not finite)");
     }
     else if (c.is("dh"))
     {
         const UnitSet u = multiUnits(c);
         const double lf = u.length ? u.length->factor : 1.0;
         const double af = u.angle ? u.angle->factor : 1.0;
-        p = simox::math::dhTransform(numberOr(c, "theta", 0.0) * af, numberOr(c, "d", 0.0) * lf,
-                                     numberOr(c, "a", 0.0) * lf, numberOr(c, "alpha", 0.0) * af);
+        auto converted = [&](const char* name, double factor)
+        { return convertUnit(c, name, numberOr(c, name, 0.0), factor); };
+        p = simox::math::dhTransform(converted("theta", af), converted("d", lf), converted("a", lf),
+                                     converted("alpha", af));
     }
     else
     {
@@ -339,7 +390,7 @@ simox::model::ConfigurationSpec parseConfiguration(const Element& e, bool readTc
         double value = requireNumber(*child, "value");
         const Unit u = *singleUnit(*child, std::nullopt, true);
         if (u.kind == UnitKind::Angle || u.kind == UnitKind::Length)
-            value *= u.factor; // deg -> rad, m -> mm (Simox divides by 1000 here: quirk 5, fixed)
+            value = convertUnit(*child, "value", value, u.factor); // deg -> rad, m -> mm (Simox divides by 1000 here: quirk 5, fixed)
         else
             fail(*child, "<Node name='" + nodeName + "'> in <" + e.name() + ">: expected an angle or length unit, got '" +
                              u.name + "'");
@@ -347,6 +398,28 @@ simox::model::ConfigurationSpec parseConfiguration(const Element& e, bool readTc
     }
     return config;
 }
+
+namespace
+{
+/// An inertia tensor is symmetric and positive definite (principal moments > 0); anything else
+/// makes a simulation diverge or a body accelerate the wrong way.
+void checkInertia(const Element& c, const Eigen::Matrix3d& inertia)
+{
+    if (!inertia.allFinite())
+        fail(c, "<" + c.name() + ">: the inertia is out of range once converted to kg m^2 (not finite)");
+    const double scale = inertia.cwiseAbs().maxCoeff();
+    const double asymmetry = (inertia - inertia.transpose()).cwiseAbs().maxCoeff();
+    if (asymmetry > 1e-6 * scale)
+        fail(c, "<" + c.name() + ">: the inertia matrix is not symmetric (row1 c2 = " + formatNumber(inertia(0, 1)) +
+                    ", row2 c1 = " + formatNumber(inertia(1, 0)) + "; largest difference " +
+                    formatNumber(asymmetry) + ")");
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
+    const double smallest = solver.eigenvalues().minCoeff();
+    if (!(smallest > 0.0))
+        fail(c, "<" + c.name() + ">: the inertia matrix is not positive definite (smallest principal moment " +
+                    formatNumber(smallest) + " kg m^2)");
+}
+} // namespace
 
 simox::model::Physics parsePhysics(const Element& e, const simox::WarningSink& warnings)
 {
@@ -359,7 +432,9 @@ simox::model::Physics parsePhysics(const Element& e, const simox::WarningSink& w
         const Element& c = *cp;
         if (c.is("mass"))
         {
-            p.massKg = requireNumber(c, "value") * singleUnit(c, UnitKind::Weight, true)->factor;
+            p.massKg = requireConverted(c, "value", singleUnit(c, UnitKind::Weight, true)->factor);
+            if (p.massKg < 0)
+                fail(c, "<" + c.name() + ">: expected a mass >= 0, got " + formatNumber(p.massKg) + " kg");
             haveMass = true;
         }
         else if (c.is("com"))
@@ -375,8 +450,12 @@ simox::model::Physics parsePhysics(const Element& e, const simox::WarningSink& w
                 fail(c, "Unsupported Physics <CoM> tag attribute location='" + attributeOr(c, "location", "") +
                             "' (expected VisualizationBBoxCenter, Joint or Custom)");
             if (p.comLocation != Physics::CoMLocation::VisualizationBBoxCenter)
-                p.localCoM = Eigen::Vector3d(numberOr(c, "x", 0), numberOr(c, "y", 0), numberOr(c, "z", 0)) *
-                             lengthFactor(c);
+            {
+                const double f = lengthFactor(c);
+                p.localCoM = Eigen::Vector3d(convertUnit(c, "x", numberOr(c, "x", 0), f),
+                                             convertUnit(c, "y", numberOr(c, "y", 0), f),
+                                             convertUnit(c, "z", numberOr(c, "z", 0), f));
+            }
         }
         else if (c.is("inertiamatrix"))
         {
@@ -390,6 +469,8 @@ simox::model::Physics parsePhysics(const Element& e, const simox::WarningSink& w
                         m(r, k) = numberOr(*row, "c" + std::to_string(k + 1), 0.0);
             p.inertia = m * wf * lf * lf;
             p.inertiaGiven = !m.isZero(0.0);
+            if (p.inertiaGiven)
+                checkInertia(c, p.inertia);
         }
         else if (c.is("ignorecollision"))
             p.ignoreCollision.push_back(requireAttribute(c, "name").value);
@@ -570,7 +651,13 @@ NodeSetTag parseNodeSetTag(const Element& e)
         if (!child->is("node"))
             fail(*child, "<" + child->name() + "> not supported in <" + e.name() + " name='" + tag.name +
                              "'> (expected <Node>)");
-        tag.nodeNames.push_back(requireAttribute(*child, "name").value);
+        const std::string& nodeName = requireAttribute(*child, "name").value;
+        // A node twice would count twice in the set's Jacobian: IK then "converges" on it.
+        for (std::size_t k = 0; k < tag.nodeNames.size(); ++k)
+            if (tag.nodeNames[k] == nodeName)
+                fail(*child, "<Node name='" + nodeName + "'> is listed twice in <" + e.name() + " name='" + tag.name +
+                                 "'> (first on line " + std::to_string(tag.nodes[k]->line()) + ")");
+        tag.nodeNames.push_back(nodeName);
         tag.nodes.push_back(child.get());
     }
     return tag;

@@ -41,6 +41,11 @@ void checkAllowedAttributes(const Element& e, std::initializer_list<std::string_
 /// A number as C++ stream extraction reads it ("10abc" is 10), but never NaN or infinity.
 double parseNumber(const Element& e, const Attribute& a);
 double requireNumber(const Element& e, std::string_view name);
+/// value * factor (a unit conversion); FILE:LINE error naming `attribute` when the product is
+/// no longer finite (1e306 m in mm).
+double convertUnit(const Element& e, std::string_view attribute, double value, double factor);
+/// requireNumber(e, name) converted by `factor` (convertUnit).
+double requireConverted(const Element& e, std::string_view name, double factor);
 double numberOr(const Element& e, std::string_view name, double fallback);
 
 enum class UnitKind

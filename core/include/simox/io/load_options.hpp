@@ -47,4 +47,9 @@ struct LoadOptions
 SIMOX_CORE_EXPORT std::optional<std::filesystem::path>
 findDataFile(const std::string& name, const std::vector<std::filesystem::path>& dataPaths);
 
+/// Why findDataFile() found nothing for `name`: what the path is when it exists but is no
+/// regular file ("is a folder, not a file", "is a FIFO ...", whyNotARegularFile), else
+/// "no such file (also searched the data paths)".
+SIMOX_CORE_EXPORT std::string dataFileNotFoundReason(const std::string& name);
+
 } // namespace simox::io
