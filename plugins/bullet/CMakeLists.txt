@@ -19,3 +19,17 @@ simox_add_plugin(NAME bullet KIND collision TARGET simox-collision-bullet
 target_include_directories(simox-collision-bullet SYSTEM PRIVATE ${SIMOX_BULLET_INCLUDE_DIR})
 target_compile_definitions(simox-collision-bullet PRIVATE BT_USE_DOUBLE_PRECISION)
 message(STATUS "Plugin bullet (collision): enabled (${SIMOX_BULLET_COLLISION_LIBRARY})")
+
+# The `bullet` physics plugin: its own library (a plugin exports one descriptor, of one kind),
+# beside the collision part because both need the same double-precision Bullet.
+find_library(SIMOX_BULLET_DYNAMICS_LIBRARY NAMES BulletDynamics-float64)
+if(NOT SIMOX_BULLET_DYNAMICS_LIBRARY)
+  message(STATUS "Plugin bullet (physics): skipped, BulletDynamics (double precision) not found (install libbullet-dev)")
+  return()
+endif()
+simox_add_plugin(NAME bullet KIND physics TARGET simox-physics-bullet
+  SOURCES src/bullet_physics.cpp
+  LIBS ${SIMOX_BULLET_DYNAMICS_LIBRARY} ${SIMOX_BULLET_COLLISION_LIBRARY} ${SIMOX_BULLET_LINEARMATH_LIBRARY})
+target_include_directories(simox-physics-bullet SYSTEM PRIVATE ${SIMOX_BULLET_INCLUDE_DIR})
+target_compile_definitions(simox-physics-bullet PRIVATE BT_USE_DOUBLE_PRECISION)
+message(STATUS "Plugin bullet (physics): enabled (${SIMOX_BULLET_DYNAMICS_LIBRARY})")

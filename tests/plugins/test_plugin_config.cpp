@@ -284,7 +284,7 @@ TEST_F(ConfigFiles, AnUnknownKindIsReportedAtItsSection)
     {
         EXPECT_STREQ(e.what(),
                      "typo.toml:1: unknown plugin kind [colision]; known kinds: collision, "
-                     "mesh-loader, visualization, ik-solver, planner, grasp-quality");
+                     "mesh-loader, visualization, ik-solver, planner, grasp-quality, physics");
     }
 }
 

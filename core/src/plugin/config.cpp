@@ -90,8 +90,9 @@ Config::Config()
 
 const std::vector<std::string>& Config::standardKinds()
 {
-    static const std::vector<std::string> kinds{"collision", "mesh-loader", "visualization",
-                                                "ik-solver", "planner",     "grasp-quality"};
+    static const std::vector<std::string> kinds{"collision", "mesh-loader",   "visualization",
+                                                "ik-solver", "planner",       "grasp-quality",
+                                                "physics"};
     return kinds;
 }
 

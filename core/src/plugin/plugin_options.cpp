@@ -5,6 +5,7 @@
 #include <simox/geometry/stl_loader.hpp>
 #include <simox/grasping/grasp_quality_measure.hpp>
 #include <simox/ik/ik_solver_plugin.hpp>
+#include <simox/physics/physics_engine.hpp>
 #include <simox/planning/planner.hpp>
 #include <simox/plugin/plugin_options.hpp>
 #include <simox/visualization/visualization_backend.hpp>
@@ -84,6 +85,7 @@ std::vector<PluginParameters> describePluginParameters(PluginRegistry& registry,
     describeKind<ik::IkSolverPlugin>(registry, config, result);
     describeKind<planning::Planner>(registry, config, result);
     describeKind<grasping::GraspQualityMeasure>(registry, config, result);
+    describeKind<physics::PhysicsEngine>(registry, config, result);
 
     // A table for a plugin that is not here (not installed on this machine, or a misspelt
     // name) cannot be checked: listed with its values, the plugins found and any refusal.
