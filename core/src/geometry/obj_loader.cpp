@@ -85,7 +85,7 @@ std::vector<std::string> ObjLoader::formats() const
     return {"Wavefront OBJ"};
 }
 
-bool ObjLoader::canRead(const MeshFileHeader& header) const
+bool ObjLoader::doCanRead(const MeshFileHeader& header) const
 {
     // Inventor and VRML start with '#', which is also an OBJ comment.
     if (header.startsWith("#Inventor") || header.startsWith("#VRML"))
@@ -108,7 +108,7 @@ bool ObjLoader::canRead(const MeshFileHeader& header) const
     return sawKeyword;
 }
 
-MeshLoadResult ObjLoader::load(const std::filesystem::path& path, const MeshLoadOptions& options) const
+MeshLoadResult ObjLoader::doLoad(const std::filesystem::path& path, const MeshLoadOptions& options) const
 {
     const std::string data = detail::readWholeFile(path);
     if (data.empty())

@@ -2,6 +2,7 @@
 #include "text_scanner.hpp"
 
 #include <simox/geometry/mesh_post_processing.hpp>
+#include <simox/geometry/obj_loader.hpp>
 #include <simox/geometry/stl_loader.hpp>
 
 #include <simox/core/exception.hpp>
@@ -190,18 +191,19 @@ bool StlLoader::isBinaryStl(const MeshFileHeader& header)
            kBinaryPreambleSize + static_cast<std::uint64_t>(count) * kBinaryTriangleSize;
 }
 
-bool StlLoader::canRead(const MeshFileHeader& header) const
+bool StlLoader::doCanRead(const MeshFileHeader& header) const
 {
     if (isBinaryStl(header) || looksLikeAsciiStl(header))
         return true;
     // A damaged binary STL has no signature; take it by its name so the error says what is wrong
-    // rather than "unknown format".
+    // rather than "unknown format" -- unless the content is another format (an OBJ named .stl):
+    // the format comes from the content, the name is only a hint.
     const std::string ext = header.lowerExtension();
     return (ext == ".stl" || ext == ".stlb") && !header.startsWith("solid") &&
-           !header.startsWith("#");
+           !header.startsWith("#") && !ObjLoader().canRead(header);
 }
 
-MeshLoadResult StlLoader::load(const std::filesystem::path& path, const MeshLoadOptions& options) const
+MeshLoadResult StlLoader::doLoad(const std::filesystem::path& path, const MeshLoadOptions& options) const
 {
     const MeshFileHeader header = MeshFileHeader::read(path);
     if (header.fileSize == 0)

@@ -139,12 +139,12 @@ std::string AssimpMeshLoader::detectFormat(const geometry::MeshFileHeader& heade
     return "";
 }
 
-bool AssimpMeshLoader::canRead(const geometry::MeshFileHeader& header) const
+bool AssimpMeshLoader::doCanRead(const geometry::MeshFileHeader& header) const
 {
     return !detectFormat(header).empty();
 }
 
-geometry::MeshLoadResult AssimpMeshLoader::load(const std::filesystem::path& path,
+geometry::MeshLoadResult AssimpMeshLoader::doLoad(const std::filesystem::path& path,
                                                 const geometry::MeshLoadOptions& options) const
 {
     const geometry::MeshFileHeader header = geometry::MeshFileHeader::read(path);

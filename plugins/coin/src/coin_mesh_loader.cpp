@@ -168,13 +168,13 @@ std::vector<std::string> CoinMeshLoader::formats() const
     return {"Open Inventor 1.0", "Open Inventor 2.x", "VRML 1.0", "VRML 2.0 (VRML97)"};
 }
 
-bool CoinMeshLoader::canRead(const geometry::MeshFileHeader& header) const
+bool CoinMeshLoader::doCanRead(const geometry::MeshFileHeader& header) const
 {
     return header.startsWith("#Inventor V1.0") || header.startsWith("#Inventor V2.") ||
            header.startsWith("#VRML V1.0") || header.startsWith("#VRML V2.0");
 }
 
-geometry::MeshLoadResult CoinMeshLoader::load(const std::filesystem::path& path,
+geometry::MeshLoadResult CoinMeshLoader::doLoad(const std::filesystem::path& path,
                                               const geometry::MeshLoadOptions& options) const
 {
     const geometry::MeshFileHeader header = geometry::MeshFileHeader::read(path);

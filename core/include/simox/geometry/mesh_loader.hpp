@@ -3,6 +3,7 @@
 
 #include <simox/core/diagnostics.hpp>
 #include <simox/core/export.hpp>
+#include <simox/core/guarded_call.hpp>
 #include <simox/geometry/tri_mesh.hpp>
 #include <simox/plugin/parameters.hpp>
 
@@ -62,7 +63,7 @@ struct MeshLoadResult
 /// (plugin::Parameterized), set from a config's [mesh-loader.NAME] table.
 class SIMOX_CORE_EXPORT MeshLoader : public plugin::Parameterized<MeshLoader>
 {
-public:
+  public:
     static constexpr const char* kPluginKind = "mesh-loader";
 
     MeshLoader() = default;
@@ -73,12 +74,25 @@ public:
     /// Human-readable names of the formats the loader reads ("STL (ASCII, binary)").
     virtual std::vector<std::string> formats() const = 0;
     /// Whether the file's content looks like a format this loader reads.
-    virtual bool canRead(const MeshFileHeader& header) const = 0;
+    bool canRead(const MeshFileHeader& header) const
+    {
+        return plugin::guardedCall(kPluginKind, name(), [&] { return doCanRead(header); });
+    }
     /// Reads the file. Throws simox::Exception naming the file for every kind of bad input
     /// (truncated, inconsistent counts, non-finite coordinates, indices out of range, missing
-    /// includes). The returned mesh passes validate().
-    virtual MeshLoadResult load(const std::filesystem::path& path,
-                                const MeshLoadOptions& options = {}) const = 0;
+    /// includes). The returned mesh passes validate(). Whatever the loader throws reaches the
+    /// caller as a simox::Exception thrown anew here, on the caller's side of the plugin
+    /// boundary (see guardedCall), so it outlives the loader's library.
+    MeshLoadResult load(const std::filesystem::path& path,
+                        const MeshLoadOptions& options = {}) const
+    {
+        return plugin::guardedCall(kPluginKind, name(), [&] { return doLoad(path, options); });
+    }
+
+  protected:
+    virtual bool doCanRead(const MeshFileHeader& header) const = 0;
+    virtual MeshLoadResult doLoad(const std::filesystem::path& path,
+                                  const MeshLoadOptions& options) const = 0;
 };
 
 } // namespace simox::geometry

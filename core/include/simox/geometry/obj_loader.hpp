@@ -11,14 +11,16 @@ namespace simox::geometry
 /// OBJ carries no unit; it is read as metres like STL (docs/file-formats.md, "Mesh units").
 class SIMOX_CORE_EXPORT ObjLoader final : public MeshLoader
 {
-public:
+  public:
     static constexpr double kUnitScale = 1000.0;
 
     std::string name() const override { return "obj"; }
     std::vector<std::string> formats() const override;
-    bool canRead(const MeshFileHeader& header) const override;
-    MeshLoadResult load(const std::filesystem::path& path,
-                        const MeshLoadOptions& options = {}) const override;
+
+  protected:
+    bool doCanRead(const MeshFileHeader& header) const override;
+    MeshLoadResult doLoad(const std::filesystem::path& path,
+                          const MeshLoadOptions& options) const override;
 };
 
 } // namespace simox::geometry

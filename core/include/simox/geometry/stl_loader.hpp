@@ -11,15 +11,18 @@ namespace simox::geometry
 /// declares), so binary files whose 80-byte header begins with "solid" still read as binary.
 class SIMOX_CORE_EXPORT StlLoader final : public MeshLoader
 {
-public:
+  public:
     static constexpr double kUnitScale = 1000.0;
 
     std::string name() const override { return "stl"; }
     std::vector<std::string> formats() const override;
-    bool canRead(const MeshFileHeader& header) const override;
-    MeshLoadResult load(const std::filesystem::path& path,
-                        const MeshLoadOptions& options = {}) const override;
 
+  protected:
+    bool doCanRead(const MeshFileHeader& header) const override;
+    MeshLoadResult doLoad(const std::filesystem::path& path,
+                          const MeshLoadOptions& options) const override;
+
+  public:
     /// True when the size matches the triangle count of a binary header.
     static bool isBinaryStl(const MeshFileHeader& header);
 };

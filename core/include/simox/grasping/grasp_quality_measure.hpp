@@ -6,6 +6,7 @@
 #include <simox/core/guarded_call.hpp>
 #include <simox/geometry/tri_mesh.hpp>
 #include <simox/grasping/grasp_contact.hpp>
+#include <simox/plugin/library_pinning.hpp>
 #include <simox/plugin/parameters.hpp>
 
 #include <Eigen/Core>
@@ -106,7 +107,9 @@ class SIMOX_CORE_EXPORT GraspQualityMeasure : public plugin::Parameterized<Grasp
     /// GraspObject::preparation, which caches it.
     std::shared_ptr<const ObjectPreparation> prepare(const GraspObject& object) const
     {
-        return plugin::guardedCall(kPluginKind, name(), [&] { return doPrepare(object); });
+        // Cached beyond the measure's life (GraspObject): it keeps its own library loaded.
+        return plugin::keepLibraryWhileAlive(
+            plugin::guardedCall(kPluginKind, name(), [&] { return doPrepare(object); }));
     }
 
     /// The cache key of prepare()'s result: the name and every parameter's value.

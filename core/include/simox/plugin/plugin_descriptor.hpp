@@ -17,7 +17,8 @@ namespace simox::plugin
 /// 2: the interfaces derive from plugin::Parameterized (declared parameters).
 /// 3: planners work on a SpaceInformation and a ProblemDefinition (goals, termination, stats).
 /// 4: Planner remembers the path its re-check helper passed.
-constexpr std::uint32_t kPluginAbiVersion = 4;
+/// 5: MeshLoader's load and canRead are guarded non-virtual calls of doLoad and doCanRead.
+constexpr std::uint32_t kPluginAbiVersion = 5;
 
 /// The name of the one symbol a plugin library exports (read with boost::dll).
 constexpr const char* kDescriptorSymbol = "simox_plugin_descriptor";

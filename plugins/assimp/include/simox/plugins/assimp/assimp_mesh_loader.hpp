@@ -17,15 +17,18 @@ namespace simox::assimp
 /// importer when it agrees with them.
 class SIMOX_ASSIMP_EXPORT AssimpMeshLoader final : public geometry::MeshLoader
 {
-public:
+  public:
     static constexpr double kUnitScale = 1000.0;
 
     std::string name() const override { return "assimp"; }
     std::vector<std::string> formats() const override;
-    bool canRead(const geometry::MeshFileHeader& header) const override;
-    geometry::MeshLoadResult load(const std::filesystem::path& path,
-                                  const geometry::MeshLoadOptions& options = {}) const override;
 
+  protected:
+    bool doCanRead(const geometry::MeshFileHeader& header) const override;
+    geometry::MeshLoadResult doLoad(const std::filesystem::path& path,
+                                    const geometry::MeshLoadOptions& options) const override;
+
+  public:
     /// The format the header shows ("collada", "ply", "gltf", "glb", "3ds", "stl", "obj", "off",
     /// "fbx", "x", "ac", "ase", "blend"), or "" when none; also the file extension assimp wants.
     static std::string detectFormat(const geometry::MeshFileHeader& header);

@@ -17,16 +17,20 @@ namespace simox::coin
 /// Coin is not thread-safe: loads are serialised by a process-wide lock.
 class SIMOX_COIN_EXPORT CoinMeshLoader final : public geometry::MeshLoader
 {
-public:
+  public:
     static constexpr double kUnitScale = 1000.0;
 
     CoinMeshLoader();
 
     std::string name() const override { return "coin"; }
     std::vector<std::string> formats() const override;
-    bool canRead(const geometry::MeshFileHeader& header) const override;
-    geometry::MeshLoadResult load(const std::filesystem::path& path,
-                                  const geometry::MeshLoadOptions& options = {}) const override;
+
+  protected:
+    bool doCanRead(const geometry::MeshFileHeader& header) const override;
+    geometry::MeshLoadResult doLoad(const std::filesystem::path& path,
+                                    const geometry::MeshLoadOptions& options) const override;
+
+  public:
 };
 
 } // namespace simox::coin
