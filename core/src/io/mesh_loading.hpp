@@ -35,3 +35,21 @@ void loadGeometrySpec(simox::model::GeometrySpec& spec, const simox::geometry::M
                       const simox::WarningSink& warnings);
 
 } // namespace simox::io::detail
+
+namespace simox::model
+{
+class RobotModelBuilder;
+}
+namespace simox::io
+{
+struct LoadOptions;
+}
+
+namespace simox::io::detail
+{
+/// Loads the meshes of every node and sensor of `builder` as options.robotDescription says
+/// (collision models become the visuals in CollisionModel mode), and fills in the physics
+/// defaults that need a mesh (spec 3.10). A mesh that cannot be loaded is a warning at the
+/// node's FILE:LINE, an error when options.strict.
+void loadNodeGeometry(simox::model::RobotModelBuilder& builder, const LoadOptions& options, MeshCache& cache);
+} // namespace simox::io::detail

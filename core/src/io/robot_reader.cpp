@@ -1,6 +1,7 @@
 #include <simox/io/robot_reader.hpp>
 
 #include "mesh_loading.hpp"
+#include "model_readers.hpp"
 #include "xml_reading.hpp"
 
 #include <simox/core/exception.hpp>
@@ -290,6 +291,7 @@ void RobotReader::readJoint(const Element& e, Node& node)
                                     "' nyi (attribute type of <Joint>; expected revolute, prismatic or fixed)");
     joint.offset = numberOr(e, "offset", 0.0);
     joint.initialValue = numberOr(e, "initialvalue", 0.0);
+    joint.name = attributeOr(e, "name", ""); // a URDF/MJCF joint's own name, kept by writeRobot
 
     bool haveLimits = false, haveDirection = false;
     for (const auto& cp : e.children())
@@ -636,6 +638,31 @@ void RobotReader::loadMeshes(RobotModelBuilder& builder)
         loadGeometrySpec(s.sensor.visualization, loaders, &meshes_, [](const std::string&) {}, warnings_);
 }
 
+namespace
+{
+class SimoxXmlModelReader final : public ModelReader
+{
+public:
+    ModelFormat format() const override { return ModelFormat::SimoxXml; }
+    std::shared_ptr<const simox::model::RobotModel> read(const simox::xml::Document& document,
+                                                         const std::filesystem::path& file,
+                                                         const LoadOptions& options) const override
+    {
+        LoadOptions o = options;
+        if (!o.warnings)
+            o.warnings = simox::stderrWarningSink();
+        RobotReader reader(o);
+        return reader.read(document, file.parent_path().string(), file.string());
+    }
+};
+} // namespace
+
+const ModelReader& simoxXmlReader()
+{
+    static const SimoxXmlModelReader reader;
+    return reader;
+}
+
 } // namespace detail
 
 namespace
@@ -657,8 +684,8 @@ std::shared_ptr<const model::RobotModel> loadRobotModel(const std::filesystem::p
         throw simox::Exception(file.string(), 0,
                                "cannot open robot file: " + dataFileNotFoundReason(file.string()));
     const simox::xml::Document document = simox::xml::Document::parseFile(resolved->string());
-    detail::RobotReader reader(withWarningSink(options));
-    return reader.read(document, resolved->parent_path().string(), resolved->string());
+    // The format by content (model_reader.hpp): URDF and MJCF files load wherever Simox XML does.
+    return modelReader(detectModelFormat(document)).read(document, *resolved, withWarningSink(options));
 }
 
 std::shared_ptr<const model::RobotModel> loadRobotModelFromString(const std::string& xml,
@@ -666,6 +693,9 @@ std::shared_ptr<const model::RobotModel> loadRobotModelFromString(const std::str
                                                                   const LoadOptions& options)
 {
     const simox::xml::Document document = simox::xml::Document::parse(xml, "<string>");
+    const ModelFormat format = detectModelFormat(document);
+    if (format != ModelFormat::SimoxXml)
+        return modelReader(format).read(document, basePath / "", withWarningSink(options));
     detail::RobotReader reader(withWarningSink(options));
     return reader.read(document, basePath.string(), "");
 }

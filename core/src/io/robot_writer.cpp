@@ -96,6 +96,16 @@ std::string geometryXml(const simox::model::GeometrySpec& spec, const std::strin
             out << quoted("type", f.type);
         if (f.boundingBox)
             out << quoted("boundingbox", "true");
+        if (f.pose.matrix() != Eigen::Matrix4d::Identity())
+        {
+            std::string pose;
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 4; ++c)
+                    pose += (pose.empty() ? "" : " ") + num(f.pose.matrix()(r, c));
+            out << quoted("pose", pose);
+        }
+        if (f.scale != Eigen::Vector3d::Ones())
+            out << quoted("scale", num(f.scale.x()) + " " + num(f.scale.y()) + " " + num(f.scale.z()));
         out << ">" << xmlEscape(f.path) << "</File>\n";
     }
     if (!spec.primitives.empty())
@@ -194,6 +204,8 @@ void writeJoint(std::ostringstream& out, const simox::model::Node& node, double 
     if (j.type == JointType::Fixed)
         return;
     out << indent << "<Joint" << quoted("type", simox::model::toString(j.type));
+    if (!j.name.empty())
+        out << quoted("name", j.name);
     if (j.offset != 0.0)
         out << quotedNum("offset", j.offset);
     out << quotedNum("initialValue", q) << ">\n";

@@ -1,5 +1,7 @@
 #include "xml_reading.hpp"
 
+#include "model_readers.hpp"
+
 #include <simox/core/exception.hpp>
 #include <simox/io/load_options.hpp>
 
@@ -544,6 +546,30 @@ std::string resolveFileElement(const Element& file, const PathContext& context, 
     return name;
 }
 
+namespace
+{
+/// <File pose="12 numbers: the rows of [R | t], t in mm" scale="sx sy sz">: where a mesh from a
+/// URDF or MJCF robot sits in its node (written by writeRobot; Simox itself has no such attributes).
+void readFilePlacement(const Element& file, simox::model::MeshFileRef& ref)
+{
+    if (const Attribute* pose = file.attribute("pose"))
+    {
+        const std::vector<double> v = parseNumbers(file, *pose, 12);
+        Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 4; ++c)
+                m(r, c) = v[static_cast<std::size_t>(4 * r + c)];
+        ref.pose.matrix() = m;
+    }
+    if (const Attribute* scale = file.attribute("scale"))
+    {
+        ref.scale = parseVector3(file, *scale);
+        if (ref.scale.cwiseAbs().minCoeff() == 0.0)
+            fail(file, *scale, "<File scale='" + scale->value + "'>: a scale of 0 flattens the mesh");
+    }
+}
+} // namespace
+
 GeometryTag parseGeometryTag(const Element& e, const PathContext& context, bool isVisualization,
                              const simox::WarningSink& warnings)
 {
@@ -564,6 +590,7 @@ GeometryTag parseGeometryTag(const Element& e, const PathContext& context, bool 
             ref.type = toLower(attributeOr(c, "type", ""));
             ref.boundingBox = isTrue(attributeOr(c, "boundingbox", "false"));
             ref.line = c.line();
+            readFilePlacement(c, ref); // this project's pose/scale (docs/file-formats.md)
             if (!tag.spec.files.empty() && ref.type != tag.spec.files.front().type)
             {
                 warn(warnings, c, "Skipping <File> of type '" + ref.type + "': the first file of <" + e.name() +

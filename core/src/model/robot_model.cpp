@@ -11,7 +11,13 @@ namespace simox::model
 NodeIndex RobotModel::findNode(std::string_view name) const
 {
     auto it = nodeByName_.find(std::string(name));
-    return it == nodeByName_.end() ? kNoIndex : it->second;
+    if (it != nodeByName_.end())
+        return it->second;
+    // URDF and MJCF name joints apart from links: a joint's name finds the node that moves.
+    for (NodeIndex n : jointNodes_)
+        if (nodes_[static_cast<std::size_t>(n)].joint.name == name)
+            return n;
+    return kNoIndex;
 }
 
 const NodeSetSpec* RobotModel::findNodeSet(std::string_view name) const

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace simox::geometry
@@ -39,6 +40,16 @@ struct LoadOptions
     WarningSink warnings;
     /// Mesh loaders to use (must outlive the load); null means the built-in STL/OBJ loaders.
     const geometry::MeshLoaderSet* meshLoaders = nullptr;
+    /// `package://NAME/...` in URDF and MJCF files (docs/file-formats.md): NAME -> its folder,
+    /// tried first (`simox --package NAME=DIR`).
+    std::vector<std::pair<std::string, std::filesystem::path>> packages;
+    /// Folders that hold packages as subfolders, tried next (the facade passes ROS_PACKAGE_PATH).
+    std::vector<std::filesystem::path> packageSearchPaths;
+    /// The SRDF to apply to a URDF robot; empty: `NAME.srdf` beside the URDF or in ../srdf/
+    /// when there is one.
+    std::filesystem::path srdf;
+    /// Do not look for an SRDF beside a URDF when `srdf` is empty.
+    bool noSrdf = false;
 };
 
 /// The file `name` names: as given when it is a regular file (made absolute), else the first

@@ -32,6 +32,9 @@ struct JointPropagation
 struct Joint
 {
     JointType type = JointType::Fixed;
+    /// The joint's own name where the file names joints apart from nodes (a URDF <joint>, an
+    /// MJCF <joint>); "" for Simox XML, whose joints are called like their nodes.
+    std::string name;
     /// Revolute: the unit rotation axis. Prismatic: the translation direction, as written
     /// (Simox does not normalise it; the displacement is (q + offset) * axis).
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();

@@ -38,7 +38,8 @@ public:
     const Node& node(NodeIndex i) const { return nodes_[static_cast<std::size_t>(i)]; }
     std::size_t numberOfNodes() const { return nodes_.size(); }
     NodeIndex root() const { return 0; }
-    /// kNoIndex when there is no node of that name.
+    /// The node of that name, else the movable node whose joint has that name (Joint::name, set
+    /// by formats that name joints apart from links: URDF, MJCF); kNoIndex when there is none.
     NodeIndex findNode(std::string_view name) const;
 
     /// Number of joint values (movable nodes).

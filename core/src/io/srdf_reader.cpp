@@ -1,0 +1,250 @@
+// SRDF (MoveIt's semantic robot description) applied to a URDF robot: groups -> node sets, end
+// effectors, group states of an end effector's group -> its preshapes, disabled collision pairs
+// -> the nodes' ignore lists (so collision checks and planning skip them).
+
+#include "model_readers.hpp"
+#include "xml_reading.hpp"
+
+#include <simox/core/exception.hpp>
+#include <simox/model/robot_model.hpp>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace simox::io::detail
+{
+namespace fs = std::filesystem;
+using simox::model::RobotModelBuilder;
+
+namespace
+{
+class SrdfReader
+{
+public:
+    SrdfReader(RobotModelBuilder& builder, const std::vector<std::pair<std::string, std::string>>& jointNodes,
+               const std::vector<std::pair<std::string, std::string>>& jointParents, const LoadOptions& options)
+        : builder_(builder), options_(options)
+    {
+        for (const auto& [joint, child] : jointNodes)
+            childOfJoint_[joint] = child;
+        for (const auto& [joint, parent] : jointParents)
+            parentOfLink_[childOfJoint_[joint]] = parent;
+        for (RobotModelBuilder::NodeEntry& n : builder_.nodes())
+            nodeByName_[n.node.name] = &n;
+    }
+
+    void read(const simox::xml::Document& document)
+    {
+        const Element* robot = nullptr;
+        for (const auto& e : document.documentNode().children())
+            if (e->name() == "robot")
+                robot = e.get();
+        if (!robot)
+            throw simox::Exception(document.file(), 1, "not an SRDF file: expected a <robot> element");
+        for (const auto& cp : robot->children())
+            if (cp->name() == "group")
+                groups_[requireAttribute(*cp, "name").value] = cp.get();
+            else if (cp->name() == "virtual_joint")
+            {
+                // The joint from the world to the root link (the model's base pose): a group that
+                // names it means the link it carries.
+                const std::string child = requireAttribute(*cp, "child_link").value;
+                if (haveLink(*cp, child))
+                    childOfJoint_[requireAttribute(*cp, "name").value] = child;
+            }
+        for (const auto& cp : robot->children())
+            if (cp->name() == "group_state")
+                addGroupState(*cp);
+        for (const auto& cp : robot->children())
+        {
+            const Element& c = *cp;
+            if (c.name() == "group")
+                addGroup(c);
+            else if (c.name() == "end_effector")
+                addEndEffector(c);
+            else if (c.name() == "disable_collisions")
+                disable(c);
+        }
+    }
+
+private:
+    /// The node a joint or link name of the SRDF means; "" (with a warning) when there is none.
+    std::string jointNode(const Element& e, const std::string& joint)
+    {
+        auto it = childOfJoint_.find(joint);
+        if (it != childOfJoint_.end())
+            return it->second;
+        warn(options_.warnings, e, "SRDF: the URDF has no joint '" + joint + "': ignored");
+        return "";
+    }
+    bool haveLink(const Element& e, const std::string& link)
+    {
+        if (nodeByName_.count(link))
+            return true;
+        warn(options_.warnings, e, "SRDF: the URDF has no link '" + link + "': ignored");
+        return false;
+    }
+
+    void collect(const Element& group, std::vector<std::string>& nodes, std::string& root, std::string& tip,
+                 std::set<std::string>& visiting)
+    {
+        const std::string name = requireAttribute(group, "name").value;
+        if (!visiting.insert(name).second)
+            fail(group, "SRDF group '" + name + "' contains itself");
+        auto add = [&](const std::string& n) {
+            if (!n.empty() && std::find(nodes.begin(), nodes.end(), n) == nodes.end())
+                nodes.push_back(n);
+        };
+        for (const auto& cp : group.children())
+        {
+            const Element& c = *cp;
+            if (c.name() == "joint")
+                add(jointNode(c, requireAttribute(c, "name").value));
+            else if (c.name() == "link")
+            {
+                const std::string l = requireAttribute(c, "name").value;
+                if (haveLink(c, l))
+                    add(l);
+            }
+            else if (c.name() == "chain")
+            {
+                const std::string base = requireAttribute(c, "base_link").value;
+                const std::string tipLink = requireAttribute(c, "tip_link").value;
+                if (!haveLink(c, base) || !haveLink(c, tipLink))
+                    continue;
+                std::vector<std::string> path;
+                for (std::string at = tipLink; at != base;)
+                {
+                    path.push_back(at);
+                    auto p = parentOfLink_.find(at);
+                    if (p == parentOfLink_.end())
+                        fail(c, "SRDF chain: link '" + base + "' is not an ancestor of '" + tipLink + "'");
+                    at = p->second;
+                }
+                std::reverse(path.begin(), path.end());
+                for (const std::string& n : path)
+                    add(n);
+                if (root.empty())
+                    root = base;
+                tip = tipLink;
+            }
+            else if (c.name() == "group")
+            {
+                const std::string sub = requireAttribute(c, "name").value;
+                auto it = groups_.find(sub);
+                if (it == groups_.end())
+                    fail(c, "SRDF group '" + name + "' includes group '" + sub + "', which the SRDF does not define");
+                collect(*it->second, nodes, root, tip, visiting);
+            }
+        }
+        visiting.erase(name);
+    }
+
+    void addGroup(const Element& e)
+    {
+        RobotModelBuilder::NodeSetEntry set;
+        set.name = requireAttribute(e, "name").value;
+        set.sourceFile = e.file();
+        set.sourceLine = e.line();
+        std::set<std::string> visiting;
+        collect(e, set.nodeNames, set.kinematicRoot, set.tcp, visiting);
+        // A chain's base and tip are the set's kinematic root and TCP only when the group is that
+        // one chain (a group of several parts has no single chain; the robot's root and last node).
+        if (!(e.children().size() == 1 && e.children().front()->name() == "chain"))
+            set.kinematicRoot.clear(), set.tcp.clear();
+        if (set.nodeNames.empty())
+        {
+            warn(options_.warnings, e, "SRDF group '" + set.name + "' has no node of the URDF: no node set");
+            return;
+        }
+        builder_.addNodeSet(std::move(set));
+    }
+
+    void addEndEffector(const Element& e)
+    {
+        RobotModelBuilder::EndEffectorEntry eef;
+        eef.name = requireAttribute(e, "name").value;
+        eef.sourceFile = e.file();
+        eef.sourceLine = e.line();
+        const std::string parent = requireAttribute(e, "parent_link").value;
+        if (!haveLink(e, parent))
+            return;
+        eef.base = parent;
+        eef.tcp = parent;
+        const std::string group = requireAttribute(e, "group").value;
+        auto it = groups_.find(group);
+        if (it == groups_.end())
+            fail(e, "SRDF end effector '" + eef.name + "': no group '" + group + "'");
+        std::vector<std::string> nodes;
+        std::string root, tip;
+        std::set<std::string> visiting;
+        collect(*it->second, nodes, root, tip, visiting);
+        RobotModelBuilder::EndEffectorEntry::Actor actor;
+        actor.name = eef.name;
+        for (const std::string& n : nodes)
+        {
+            if (nodeByName_.at(n)->node.joint.isMovable())
+                actor.nodes.push_back({n, 1.0, simox::model::ConsiderAll});
+            else
+                eef.statics.push_back(n);
+        }
+        if (!actor.nodes.empty())
+            eef.actors.push_back(std::move(actor));
+        eef.preshapes = states_[group];
+        builder_.addEndEffector(std::move(eef));
+    }
+
+    void addGroupState(const Element& e)
+    {
+        const std::string group = requireAttribute(e, "group").value;
+        simox::model::ConfigurationSpec config;
+        config.name = requireAttribute(e, "name").value;
+        for (const auto& cp : e.children())
+        {
+            if (cp->name() != "joint")
+                continue;
+            const std::string node = jointNode(*cp, requireAttribute(*cp, "name").value);
+            if (node.empty())
+                continue;
+            const std::vector<double> v = parseNumbers(*cp, requireAttribute(*cp, "value"), 1);
+            const bool prismatic = nodeByName_.at(node)->node.joint.type == simox::model::JointType::Prismatic;
+            config.values.emplace_back(node, v[0] * (prismatic ? 1000.0 : 1.0));
+        }
+        // The model keeps named configurations only as end-effector preshapes (addEndEffector).
+        states_[group].push_back(std::move(config));
+    }
+
+    void disable(const Element& e)
+    {
+        const std::string a = requireAttribute(e, "link1").value;
+        const std::string b = requireAttribute(e, "link2").value;
+        if (!haveLink(e, a) || !haveLink(e, b))
+            return;
+        std::vector<std::string>& ignored = nodeByName_[a]->node.physics.ignoreCollision;
+        if (std::find(ignored.begin(), ignored.end(), b) == ignored.end())
+            ignored.push_back(b);
+    }
+
+    RobotModelBuilder& builder_;
+    const LoadOptions& options_;
+    std::map<std::string, std::string> childOfJoint_;
+    std::map<std::string, std::string> parentOfLink_;
+    std::map<std::string, RobotModelBuilder::NodeEntry*> nodeByName_;
+    std::map<std::string, const Element*> groups_;
+    std::map<std::string, std::vector<simox::model::ConfigurationSpec>> states_;
+};
+} // namespace
+
+void applySrdf(const fs::path& file, RobotModelBuilder& builder,
+               const std::vector<std::pair<std::string, std::string>>& jointNodes,
+               const std::vector<std::pair<std::string, std::string>>& jointParents, const LoadOptions& options)
+{
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec))
+        throw simox::Exception(file.string(), 0, "cannot open SRDF file: no such file");
+    const simox::xml::Document document = simox::xml::Document::parseFile(file.string());
+    SrdfReader(builder, jointNodes, jointParents, options).read(document);
+}
+
+} // namespace simox::io::detail
