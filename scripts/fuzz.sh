@@ -21,8 +21,13 @@ if ! command -v clang++-14 >/dev/null; then
   echo "fuzz: clang++-14 not found (Debian: apt-get install clang-14 libclang-rt-14-dev)" >&2
   exit 1
 fi
+# One build at a time, when several runs of this script (on different harnesses) start together.
+mkdir -p $build
+exec 9> $build/.fuzz-build.lock
+flock 9
 [[ -f $build/build.ninja ]] || cmake --preset fuzz >/dev/null
 cmake --build $build --target simox-fuzzers -j "${JOBS:-$(nproc)}"
+flock -u 9
 
 if [[ $# -gt 0 ]]; then
   harnesses=("$@")
