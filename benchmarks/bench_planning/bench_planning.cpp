@@ -1,10 +1,13 @@
-// bench_planning [--problem DIR] [--planner NAME[:ALGORITHM]]... [--runs K] [--json]
+// bench_planning [--problem DIR] [--planner NAME[:ALGORITHM] [--param KEY=VALUE]...]...
+//                [--runs K] [--json]
 //                [--resolution R] [--dense-step S] [--time-limit S] [--queries N]
-//                [--shortcut-attempts N] [--no-baseline]
+//                [--shortcut-attempts N] [--no-baseline] [--validator discrete|clearance]
+//                [--min-clearance MM]
 //
 // The 50 start/goal pairs of DIR/queries.csv (default ../shared/bench/planning: the Panda in front
 // of a 5-board shelf) solved by each planner the registry finds (`birrt`, `rrt`, a plugin's;
-// `ompl:RRTConnect` is the `ompl` plugin with algorithm = RRTConnect), each query under a time
+// `ompl:RRTConnect` is the `ompl` plugin with algorithm = RRTConnect; --param sets a parameter of
+// the --planner before it, its row named "NAME KEY=VALUE"), each query under a time
 // limit (10 s) with a fixed seed per query and run. Validity: the engine's collision world (the
 // Panda's 9 boxes against the 5 shelf boxes, no self-collision, as the bench says) through a
 // RobotStateValidityChecker on the 7 arm joints; motions through the SpaceInformation's motion
@@ -12,7 +15,10 @@
 // run, unsolved ones at the time they took), collision checks per solve, raw and shortcut
 // (shortcutPath, 100 attempts) path length in rad (sum of Euclidean joint distances), the
 // shortcut time; every returned and shortcut path re-checked here every --dense-step rad
-// (failures counted; must be 0).
+// (failures counted; must be 0). --validator clearance checks motions with the
+// ClearanceMotionValidator (distance queries of the collision world over RobotClearance's
+// lever-arm bounds; motions closer than --min-clearance, 1 mm, to the shelf are refused) instead
+// of the discrete one; the baseline keeps OMPL's.
 //
 // Baseline in the same run (with OMPL and FCL): OMPL's RRTConnect through og::SimpleSetup with
 // OMPL's DiscreteMotionValidator at setStateValidityCheckingResolution(0.005) (0.0652 rad, the
@@ -34,10 +40,12 @@
 #include <simox/collision/pqp_backend.hpp>
 #include <simox/math/pose.hpp>
 #include <simox/model/kinematics.hpp>
+#include <simox/planning/clearance_motion_validator.hpp>
 #include <simox/planning/joint_state_space.hpp>
 #include <simox/planning/path.hpp>
 #include <simox/planning/path_shortcutting.hpp>
 #include <simox/planning/planner.hpp>
+#include <simox/planning/robot_clearance.hpp>
 #include <simox/planning/robot_state_validity_checker.hpp>
 #include <simox/plugin/config.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
@@ -48,6 +56,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -215,7 +224,8 @@ struct Setup
     std::shared_ptr<const planning::SpaceInformation> si;
 };
 
-Setup makeSetup(const std::filesystem::path& problem, double resolution)
+Setup makeSetup(const std::filesystem::path& problem, double resolution, bool certified,
+                double minClearance)
 {
     Setup setup;
     setup.scene = VirtualRobot::SceneIO::loadScene((problem / "shelf_scene.xml").string());
@@ -236,7 +246,16 @@ Setup makeSetup(const std::filesystem::path& problem, double resolution)
     setup.checker = std::make_shared<planning::RobotStateValidityChecker>(setup.world, setup.arm,
                                                                           reference, pairs);
     setup.space = planning::jointStateSpace(model, setup.arm);
-    setup.si = std::make_shared<planning::SpaceInformation>(setup.space, setup.checker, resolution);
+    if (certified)
+        setup.si = std::make_shared<planning::SpaceInformation>(
+            setup.space, setup.checker,
+            std::make_shared<planning::ClearanceMotionValidator>(
+                setup.space, setup.checker,
+                std::make_shared<planning::RobotClearance>(setup.checker), resolution,
+                minClearance));
+    else
+        setup.si =
+            std::make_shared<planning::SpaceInformation>(setup.space, setup.checker, resolution);
     return setup;
 }
 
@@ -244,6 +263,8 @@ struct Options
 {
     std::filesystem::path problem = std::filesystem::path(SIMOX_SHARED_DIR) / "bench/planning";
     std::vector<std::string> planners;
+    /// The --param settings of each planner (as given, KEY=VALUE).
+    std::vector<std::vector<std::string>> plannerParams;
     int runs = 1;
     bool json = false;
     double resolution = 0.0652;
@@ -252,6 +273,8 @@ struct Options
     std::size_t queries = 0;
     int shortcutAttempts = 100;
     bool baseline = true;
+    bool certified = false;
+    double minClearance = 1.0;
 };
 
 std::uint64_t seedOf(const Query& query, int run)
@@ -259,9 +282,9 @@ std::uint64_t seedOf(const Query& query, int run)
     return 1 + static_cast<std::uint64_t>(query.id) + 1000u * static_cast<std::uint64_t>(run);
 }
 
-std::vector<Outcome> runPlanner(const std::string& spec, plugin::PluginRegistry& registry,
-                                const Setup& setup, const std::vector<Query>& queries,
-                                const Options& options)
+std::vector<Outcome> runPlanner(const std::string& spec, const std::vector<std::string>& settings,
+                                plugin::PluginRegistry& registry, const Setup& setup,
+                                const std::vector<Query>& queries, const Options& options)
 {
     const std::size_t colon = spec.find(':');
     const std::string name = spec.substr(0, colon);
@@ -271,6 +294,17 @@ std::vector<Outcome> runPlanner(const std::string& spec, plugin::PluginRegistry&
         params["algorithm"] = spec.substr(colon + 1);
     if (planner->hasParam("log_level"))
         params["log_level"] = std::string("error");
+    for (const std::string& setting : settings)
+    {
+        const std::size_t eq = setting.find('=');
+        const std::string value = setting.substr(eq + 1);
+        char* end = nullptr;
+        const double number = std::strtod(value.c_str(), &end);
+        if (!value.empty() && end && *end == '\0')
+            params[setting.substr(0, eq)] = number;
+        else
+            params[setting.substr(0, eq)] = value;
+    }
     planner->setup(setup.si, params);
     std::vector<Outcome> outcomes;
     for (int run = 0; run < options.runs; ++run)
@@ -507,9 +541,11 @@ int main(int argc, char** argv)
     Options options;
     auto usage = []
     {
-        std::cerr << "usage: bench_planning [--problem DIR] [--planner NAME[:ALGORITHM]]... "
+        std::cerr << "usage: bench_planning [--problem DIR] [--planner NAME[:ALGORITHM] "
+                     "[--param KEY=VALUE]...]... "
                      "[--runs K] [--json] [--resolution R] [--dense-step S] [--time-limit S] "
-                     "[--queries N] [--shortcut-attempts N] [--no-baseline]\n";
+                     "[--queries N] [--shortcut-attempts N] [--no-baseline] "
+                     "[--validator discrete|clearance] [--min-clearance MM]\n";
         return 2;
     };
     try
@@ -525,7 +561,14 @@ int main(int argc, char** argv)
             else if (arg == "--problem" && hasValue)
                 options.problem = argv[++i];
             else if (arg == "--planner" && hasValue)
+            {
                 options.planners.push_back(argv[++i]);
+                options.plannerParams.emplace_back();
+            }
+            else if (arg == "--param" && hasValue && !options.planners.empty() &&
+                     std::string(argv[i + 1]).find('=') != std::string::npos &&
+                     std::string(argv[i + 1]).find('=') > 0)
+                options.plannerParams.back().push_back(argv[++i]);
             else if (arg == "--runs" && hasValue)
                 options.runs = std::stoi(argv[++i]);
             else if (arg == "--resolution" && hasValue)
@@ -536,6 +579,15 @@ int main(int argc, char** argv)
                 options.timeLimit = std::stod(argv[++i]);
             else if (arg == "--queries" && hasValue)
                 options.queries = std::stoul(argv[++i]);
+            else if (arg == "--validator" && hasValue)
+            {
+                const std::string kind = argv[++i];
+                if (kind != "discrete" && kind != "clearance")
+                    return usage();
+                options.certified = kind == "clearance";
+            }
+            else if (arg == "--min-clearance" && hasValue)
+                options.minClearance = std::stod(argv[++i]);
             else if (arg == "--shortcut-attempts" && hasValue)
                 options.shortcutAttempts = std::stoi(argv[++i]);
             else
@@ -547,10 +599,13 @@ int main(int argc, char** argv)
         return usage();
     }
     if (options.runs < 1 || !(options.resolution > 0) || !(options.denseStep > 0) ||
-        !(options.timeLimit > 0))
+        !(options.timeLimit > 0) || !(options.minClearance > 0))
         return usage();
     if (options.planners.empty())
+    {
         options.planners = {"birrt", "ompl:RRTConnect"};
+        options.plannerParams.assign(2, {});
+    }
     try
     {
         if (!std::filesystem::exists(options.problem / "queries.csv"))
@@ -559,7 +614,8 @@ int main(int argc, char** argv)
                       << " is missing; nothing to measure\n";
             return 1;
         }
-        const Setup setup = makeSetup(options.problem, options.resolution);
+        const Setup setup = makeSetup(options.problem, options.resolution, options.certified,
+                                      options.minClearance);
         std::vector<Query> queries =
             readQueries(options.problem / "queries.csv", static_cast<int>(setup.arm.size()));
         if (options.queries > 0 && queries.size() > options.queries)
@@ -571,8 +627,15 @@ int main(int argc, char** argv)
         plugin::PluginRegistry registry = plugin::discoverPlugins(plugin::Config{});
 
         std::vector<Summary> summaries;
-        for (const std::string& spec : options.planners)
-            summaries.push_back(summarize(spec, runPlanner(spec, registry, setup, queries, options)));
+        for (std::size_t i = 0; i < options.planners.size(); ++i)
+        {
+            std::string row = options.planners[i] + (options.certified ? " [clearance]" : "");
+            for (const std::string& setting : options.plannerParams[i])
+                row += " " + setting;
+            summaries.push_back(summarize(row, runPlanner(options.planners[i],
+                                                          options.plannerParams[i], registry,
+                                                          setup, queries, options)));
+        }
         Summary baseline;
         bool haveBaseline = false;
         std::size_t disagreements = 0;

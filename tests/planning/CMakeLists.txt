@@ -4,3 +4,6 @@
 simox_add_test(test_planning ENGINE_ONLY
   SOURCES test_state_space.cpp test_motion_validator.cpp test_planners.cpp
           test_path_shortcutting.cpp test_grasp_rrt.cpp)
+
+# The clearance-certified validator on the Panda shelf of bench_planning (skips without ../shared).
+simox_add_test(test_clearance_panda SOURCES test_clearance_panda.cpp)

@@ -1,8 +1,11 @@
 // Edge checking by bisection (Simox's CSpaceSampled::isPathValid) against a brute-force dense
-// check, its order, and walking a motion up to its first invalid state.
+// check, its order, and walking a motion up to its first invalid state; the clearance-certified
+// validator against the same dense check.
 #include "planning_test_support.hpp"
 
+#include <simox/planning/clearance_motion_validator.hpp>
 #include <simox/planning/motion_validator.hpp>
+#include <simox/planning/planners/birrt.hpp>
 
 #include <gtest/gtest.h>
 
@@ -118,4 +121,136 @@ TEST(DiscreteMotionValidator, RefusesAResolutionThatIsNotPositive)
         [](const State&) { return true; });
     EXPECT_THROW(simox::planning::DiscreteMotionValidator(space, free, 0.0), simox::Exception);
     EXPECT_THROW(simox::planning::DiscreteMotionValidator(space, free, NAN), simox::Exception);
+}
+
+namespace
+{
+
+/// The maze's clearance for a point robot: its distance to the wall's two blocks (x in [4.5, 5.5],
+/// y below 4.8 or above 5.2); a point moves exactly as far as its state, so L = (1, 1) bounds it.
+class MazeClearance final : public simox::planning::ClearanceFunction
+{
+  public:
+    double clearance(const State& s, double /*enough*/) const override
+    {
+        ++queries;
+        auto toBox = [&](double x0, double x1, double y0, double y1)
+        {
+            const double dx = std::max({x0 - s[0], 0.0, s[0] - x1});
+            const double dy = std::max({y0 - s[1], 0.0, s[1] - y1});
+            return std::hypot(dx, dy);
+        };
+        return std::min(toBox(4.5, 5.5, 0.0, 4.8), toBox(4.5, 5.5, 5.2, 10.0));
+    }
+    const Eigen::VectorXd& displacementBounds() const override { return bounds_; }
+    mutable std::size_t queries = 0;
+
+  private:
+    Eigen::VectorXd bounds_ = Eigen::Vector2d(1.0, 1.0);
+};
+
+std::shared_ptr<const simox::planning::SpaceInformation>
+clearanceMaze(std::shared_ptr<const MazeClearance> clearance, double minClearance)
+{
+    auto space = std::make_shared<simox::planning::StateSpace>(Eigen::Vector2d(0, 0),
+                                                               Eigen::Vector2d(10, 10));
+    auto checker = std::make_shared<simox::planning::FunctionValidityChecker>(simox::test::mazeFree);
+    auto validator = std::make_shared<simox::planning::ClearanceMotionValidator>(
+        space, checker, std::move(clearance), 0.05, minClearance);
+    return std::make_shared<simox::planning::SpaceInformation>(space, checker, validator);
+}
+
+} // namespace
+
+TEST(ClearanceMotionValidator, CoversAFreeMotionWithFewBalls)
+{
+    auto clearance = std::make_shared<MazeClearance>();
+    const auto si = clearanceMaze(clearance, 0.01);
+    CheckCounter counter;
+    // x = 1, 3.5 from the wall, y from 1 to 9 (speed 8): balls of 3.5 at y = 1, 4.5 and 8, the
+    // last one holding the end, which the checker checks: 4 states (3 clearance queries).
+    EXPECT_TRUE(si->checkMotion(Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 9), &counter));
+    EXPECT_EQ(counter.states, 4u);
+    EXPECT_EQ(clearance->queries, 3u);
+    // The discrete validator at the same resolution checks 256 states (8 / 0.05 = 160 steps,
+    // split as Simox does into 2^8 parts).
+    CheckCounter discrete;
+    EXPECT_TRUE(simox::test::mazeSpace(0.05)->checkMotion(Eigen::Vector2d(1, 1),
+                                                          Eigen::Vector2d(1, 9), &discrete));
+    EXPECT_EQ(discrete.states, 256u);
+}
+
+TEST(ClearanceMotionValidator, WalksToTheEdgeOfTheLastBallBeforeTheWall)
+{
+    const auto si = clearanceMaze(std::make_shared<MazeClearance>(), 0.01);
+    // From x = 1 to 9 at y = 1: the first ball (3.5) ends at the wall, whose state has no
+    // clearance; the walk stops 0.01 inside the ball.
+    const auto progress = si->walkMotion(Eigen::Vector2d(1, 1), Eigen::Vector2d(9, 1), nullptr);
+    EXPECT_FALSE(progress.reachedEnd);
+    EXPECT_NEAR(progress.lastValid[0], 4.49, 1e-9);
+    EXPECT_NEAR(progress.fraction, 3.49 / 8.0, 1e-12);
+    EXPECT_FALSE(si->checkMotion(Eigen::Vector2d(1, 1), Eigen::Vector2d(9, 1), nullptr));
+    // Through the passage (clearance 0.2 at its middle) it reaches the end.
+    EXPECT_TRUE(si->checkMotion(Eigen::Vector2d(1, 5), Eigen::Vector2d(9, 5), nullptr));
+    // Closer to the passage's side than the minimum clearance: refused, though free.
+    EXPECT_FALSE(si->checkMotion(Eigen::Vector2d(1, 5.195), Eigen::Vector2d(9, 5.195), nullptr));
+}
+
+TEST(ClearanceMotionValidator, AcceptsNoMotionThatADenseCheckFindsGrazing)
+{
+    // Random motions, many of them clipping the wall's corners between discrete checks: every
+    // one the certified validator accepts is free at every state 0.0005 apart (no grazes), and
+    // it accepts most of them.
+    const auto si = clearanceMaze(std::make_shared<MazeClearance>(), 0.005);
+    simox::planning::Rng rng(7);
+    int accepted = 0;
+    for (int i = 0; i < 3000; ++i)
+    {
+        const State from = si->space().sampleUniform(rng);
+        State to = si->space().sampleUniformNear(from, 1.5, rng);
+        if (!simox::test::mazeFree(from) || !simox::test::mazeFree(to))
+            continue;
+        const bool dense = longestInvalidStretch(from, to) == 0.0;
+        if (si->checkMotion(from, to, nullptr))
+        {
+            ++accepted;
+            EXPECT_TRUE(dense) << "from " << from.transpose() << " to " << to.transpose();
+        }
+    }
+    EXPECT_GT(accepted, 1000);
+    // A motion across the wall's corner (4.5, 4.8), 0.34 long: a discrete validator at 0.5
+    // checks only its free end and lets it through; the certified one refuses it.
+    const State from = Eigen::Vector2d(4.45, 4.6), to = Eigen::Vector2d(4.6, 4.9);
+    ASSERT_GT(longestInvalidStretch(from, to), 0.0);
+    EXPECT_TRUE(simox::test::mazeSpace(0.5)->checkMotion(from, to, nullptr));
+    EXPECT_FALSE(si->checkMotion(from, to, nullptr));
+}
+
+TEST(ClearanceMotionValidator, PlansThroughThePassageWithoutGrazes)
+{
+    const auto si = clearanceMaze(std::make_shared<MazeClearance>(), 0.005);
+    for (std::int64_t seed : {1, 2, 3})
+    {
+        simox::planning::BiRrt planner;
+        planner.setup(si, {{"seed", seed}});
+        const auto result = planner.solve(Eigen::Vector2d(1, 1), Eigen::Vector2d(9, 9), 10.0);
+        ASSERT_TRUE(result.status.solved()) << result.status.toString();
+        EXPECT_TRUE(simox::test::pathIsFree(result.path, 0.0005));
+    }
+}
+
+TEST(ClearanceMotionValidator, RefusesBadArguments)
+{
+    auto space = std::make_shared<simox::planning::StateSpace>(Eigen::Vector2d(0, 0),
+                                                               Eigen::Vector2d(10, 10));
+    auto checker = std::make_shared<simox::planning::FunctionValidityChecker>(simox::test::mazeFree);
+    auto clearance = std::make_shared<MazeClearance>();
+    using simox::planning::ClearanceMotionValidator;
+    EXPECT_THROW(ClearanceMotionValidator(space, checker, nullptr, 0.05, 0.01), simox::Exception);
+    EXPECT_THROW(ClearanceMotionValidator(space, checker, clearance, 0.05, 0.0), simox::Exception);
+    EXPECT_THROW(ClearanceMotionValidator(space, checker, clearance, 0.0, 0.01), simox::Exception);
+    auto space3 = std::make_shared<simox::planning::StateSpace>(Eigen::Vector3d(0, 0, 0),
+                                                                Eigen::Vector3d(1, 1, 1));
+    EXPECT_THROW(ClearanceMotionValidator(space3, checker, clearance, 0.05, 0.01),
+                 simox::Exception);
 }

@@ -18,6 +18,19 @@ namespace
 /// pose, so that a box gap never exceeds the true distance of what the boxes hold.
 constexpr double kBoxSlack = 1e-4;
 
+/// out = a * b for rigid poses, the 3x4 product written out.
+inline void composeRigid(const Pose& a, const Pose& b, Pose& out)
+{
+    const Eigen::Matrix4d& x = a.matrix();
+    const Eigen::Matrix4d& y = b.matrix();
+    Eigen::Matrix4d& o = out.matrix();
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r)
+            o(r, c) = x(r, 0) * y(0, c) + x(r, 1) * y(1, c) + x(r, 2) * y(2, c) +
+                      (c == 3 ? x(r, 3) : 0.0);
+    o.row(3) << 0.0, 0.0, 0.0, 1.0;
+}
+
 /// A pair set with few pairs per body is cheaper to test pair by pair than to sweep.
 bool sweepPays(const PairSet& pairs)
 {
@@ -99,15 +112,33 @@ void CollisionWorld::placeBodies(const PairSet& pairs, const model::RobotData& d
     {
         const Body& body = bodies_[index];
         Pose& pose = s.poses[index];
-        pose = bodyPose(index, data, objectPoses);
-        // The box of the local box's corners: centre mapped, half extents through |R|.
-        const Eigen::Vector3d localMin = body.localBounds.min.cast<double>();
-        const Eigen::Vector3d localMax = body.localBounds.max.cast<double>();
-        const Eigen::Vector3d centre = pose * (0.5 * (localMin + localMax));
-        const Eigen::Vector3d half = pose.linear().cwiseAbs() * (0.5 * (localMax - localMin)) +
-                                     Eigen::Vector3d::Constant(grow + kBoxSlack);
-        s.boxMin[index] = centre - half;
-        s.boxMax[index] = centre + half;
+        if (body.node != model::kNoIndex && !body.poseIsIdentity)
+            composeRigid(data.globalPose(body.node), body.pose, pose);
+        else
+            pose = bodyPose(index, data, objectPoses);
+        // The box of the local box's corners: centre mapped, half extents through |R| (written
+        // out: Eigen's products of 4x4 blocks are not unrolled, and this runs for every body of
+        // every query).
+        const Eigen::Matrix4d& m = pose.matrix();
+        double centreLocal[3], halfLocal[3];
+        for (int k = 0; k < 3; ++k)
+        {
+            const double lo = static_cast<double>(body.localBounds.min[k]);
+            const double hi = static_cast<double>(body.localBounds.max[k]);
+            centreLocal[k] = 0.5 * (lo + hi);
+            halfLocal[k] = 0.5 * (hi - lo);
+        }
+        const double slack = grow + kBoxSlack;
+        for (int r = 0; r < 3; ++r)
+        {
+            const double centre = m(r, 0) * centreLocal[0] + m(r, 1) * centreLocal[1] +
+                                  m(r, 2) * centreLocal[2] + m(r, 3);
+            const double half = std::abs(m(r, 0)) * halfLocal[0] +
+                                std::abs(m(r, 1)) * halfLocal[1] +
+                                std::abs(m(r, 2)) * halfLocal[2] + slack;
+            s.boxMin[index][r] = centre - half;
+            s.boxMax[index][r] = centre + half;
+        }
     }
 }
 

@@ -18,9 +18,15 @@ namespace
 // (the common case) cost one 3x3 product plus a column rotation.
 inline void composeGlobalPose(const Node& node, double q, const Pose& parentGlobal, Pose& out)
 {
-    out.linear().noalias() = parentGlobal.linear() * node.localTransform.linear();
-    out.translation().noalias() = parentGlobal.linear() * node.localTransform.translation();
-    out.translation() += parentGlobal.translation();
+    // The 3x4 product written out: Eigen's product of two 3x3 blocks of 4x4 matrices is not
+    // unrolled (a third of a planner's validity check went there).
+    const Eigen::Matrix4d& p = parentGlobal.matrix();
+    const Eigen::Matrix4d& l = node.localTransform.matrix();
+    Eigen::Matrix4d& o = out.matrix();
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r)
+            o(r, c) = p(r, 0) * l(0, c) + p(r, 1) * l(1, c) + p(r, 2) * l(2, c) +
+                      (c == 3 ? p(r, 3) : 0.0);
     const Joint& joint = node.joint;
     switch (joint.type)
     {

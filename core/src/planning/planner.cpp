@@ -2,6 +2,7 @@
 
 #include <simox/planning/path.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -132,12 +133,55 @@ PlannerResult Planner::checkedSolve(const ProblemDefinition& problem,
     return result;
 }
 
+namespace
+{
+
+/// Whether segment `from` -> `to` passes at `step`: the states firstInvalidSegment() checks on
+/// it (k / steps of the way for k = 1 .. steps, and k = 0 too when `withStart`), in that order.
+bool segmentValid(const SpaceInformation& si, const State& from, const State& to, double step,
+                  bool withStart, CheckCounter* counter, State& between)
+{
+    const double length = si.space().distance(from, to);
+    const long steps = std::max(1L, static_cast<long>(std::ceil(length / step - 1e-9)));
+    for (long k = withStart ? 0 : 1; k <= steps; ++k)
+    {
+        si.space().interpolate(from, to, static_cast<double>(k) / static_cast<double>(steps),
+                               between);
+        if (!si.isValid(between, counter))
+            return false;
+    }
+    return true;
+}
+
+} // namespace
+
+bool Planner::segmentVerified(const State& from, const State& to) const
+{
+    for (std::size_t i = 0; i + 1 < verified_.size(); i += 2)
+        if (verified_[i] == from && verified_[i + 1] == to)
+            return true;
+    return false;
+}
+
 std::optional<std::size_t> Planner::firstFailingSegment(const std::vector<State>& path)
 {
-    const auto failing = planning::firstInvalidSegment(*si_, path, recheckResolution(), &counter_);
-    if (!failing)
-        verified_ = path;
-    return failing;
+    const double step = recheckResolution();
+    if (path.size() == 1)
+        return si_->isValid(path.front(), &counter_) ? std::nullopt
+                                                      : std::optional<std::size_t>(0);
+    // A segment passed earlier in this solve (the same states, checked here) is not walked
+    // again: planners that search on after a failing edge re-check only what is new.
+    State between;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    {
+        if (segmentVerified(path[i], path[i + 1]))
+            continue;
+        if (!segmentValid(*si_, path[i], path[i + 1], step, i == 0, &counter_, between))
+            return i;
+        verified_.push_back(path[i]);
+        verified_.push_back(path[i + 1]);
+    }
+    return std::nullopt;
 }
 
 std::string Planner::verifyPath(const ProblemDefinition& problem,
@@ -150,7 +194,9 @@ std::string Planner::verifyPath(const ProblemDefinition& problem,
     for (std::size_t i = 0; i < path.size(); ++i)
         if (path[i].size() != space().dimension() || !space().satisfiesBounds(path[i]))
             return "state " + std::to_string(i) + " is out of bounds";
-    const bool checkedAlready = path == verified_;
+    bool checkedAlready = path.size() >= 2;
+    for (std::size_t i = 0; checkedAlready && i + 1 < path.size(); ++i)
+        checkedAlready = segmentVerified(path[i], path[i + 1]);
     if (const auto segment = checkedAlready ? std::nullopt
                                             : planning::firstInvalidSegment(*si_, path,
                                                                             recheckResolution()))

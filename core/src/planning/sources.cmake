@@ -4,6 +4,8 @@
 target_sources(simox-core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/state_space.cpp
   ${CMAKE_CURRENT_LIST_DIR}/motion_validator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/clearance_motion_validator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/robot_clearance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/space_information.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path.cpp

@@ -119,12 +119,15 @@ class SIMOX_CORE_EXPORT Planner : public plugin::Parameterized<Planner>
     /// The first segment of `path` with an invalid state at the final re-check's resolution (a
     /// quarter of the motion validator's), or nothing. Planners run it on a path before they
     /// return it and, where it fails, drop the edge and search on: a motion can pass the
-    /// coarser check while clipping an obstacle's corner.
+    /// coarser check while clipping an obstacle's corner. Segments that passed an earlier call
+    /// in the same solve are not checked again.
     std::optional<std::size_t> firstFailingSegment(const std::vector<State>& path);
     /// The final re-check's step.
     double recheckResolution() const { return si_->recheckResolution(); }
 
   private:
+    /// Whether firstFailingSegment() passed the segment `from` -> `to` in this solve.
+    bool segmentVerified(const State& from, const State& to) const;
     PlannerResult checkedSolve(const ProblemDefinition& problem,
                                const TerminationCondition& termination);
     /// "" when `path` runs from `start` to the goal through valid motions at a quarter of the
@@ -133,8 +136,8 @@ class SIMOX_CORE_EXPORT Planner : public plugin::Parameterized<Planner>
 
     SpaceInformationPtr si_;
     CheckCounter counter_;
-    /// The last path firstFailingSegment() found valid: the final re-check need not walk it again
-    /// (it is the same check, made by this class).
+    /// The segments firstFailingSegment() passed in this solve, as pairs (from, to): neither it
+    /// nor the final re-check walks them again (it is the same check, made by this class).
     std::vector<State> verified_;
 };
 

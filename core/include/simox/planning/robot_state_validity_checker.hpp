@@ -35,6 +35,8 @@ class SIMOX_CORE_EXPORT RobotStateValidityChecker final : public StateValidityCh
 
     const collision::CollisionWorld& world() const { return *world_; }
     const std::vector<model::NodeIndex>& joints() const { return joints_; }
+    /// The pairs checked; null: every checked pair of the world.
+    const collision::PairSet* pairSet() const { return allPairs_ ? nullptr : &pairs_; }
 
   private:
     void checkSize(const State& state) const;

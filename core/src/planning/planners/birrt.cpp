@@ -26,6 +26,12 @@ void BiRrt::declareParams()
     declareParam("goal_probability",
                  "with a goal sampler: probability per iteration of sampling a new goal root",
                  goalProbability_, {0.0, 1.0});
+    declareParam("lazy_factor",
+                 "the trees' motions are checked this many times more coarsely than the motion "
+                 "validator's resolution; a path is completed by the final re-check when the "
+                 "trees meet, and a failing edge leaves the trees (1: every edge at the "
+                 "resolution, as Simox)",
+                 lazyFactor_, {1.0, 1e6});
     declareParam("seed", "seed of the random states, for repeatable runs", seed_);
     declareParam("max_iterations", "give up after this many iterations (0: no limit)",
                  maxIterations_);
@@ -50,6 +56,21 @@ PlannerResult BiRrt::doSolve(const ProblemDefinition& problem, Termination& term
         return {{Code::InvalidRequest, name() + " takes a goal sampler (e.g. IK solutions)"}, {}, {}};
     if (!goalState && !sampler)
         return {{Code::InvalidRequest, name() + " takes a goal state or a goal sampler"}, {}, {}};
+
+    // Lazy: the trees check their motions coarsely (a DiscreteMotionValidator of lazy_factor x
+    // the resolution); the states between are checked only on a path that joins the trees, by
+    // the final re-check (which caches what passed), and a failing edge leaves the trees.
+    // Other motion validators (continuous, certified) are used as they are.
+    const MotionValidator* motion = &spaceInformation().motionValidator();
+    std::unique_ptr<DiscreteMotionValidator> lazyMotion;
+    if (lazyFactor_ > 1.0 && dynamic_cast<const DiscreteMotionValidator*>(motion))
+    {
+        const std::shared_ptr<const StateValidityChecker> checker(
+            std::shared_ptr<const StateValidityChecker>(), &spaceInformation().checker());
+        lazyMotion = std::make_unique<DiscreteMotionValidator>(
+            spaceInformation().spacePtr(), checker, lazyFactor_ * spaceInformation().resolution());
+        motion = lazyMotion.get();
+    }
 
     Rng rng(seed_);
     startTree_ = std::make_unique<rrt::Tree>(space(), 0);
@@ -79,7 +100,7 @@ PlannerResult BiRrt::doSolve(const ProblemDefinition& problem, Termination& term
     // walk, and a blocked one leaves its valid part in the start tree.
     if (goalState)
     {
-        const rrt::Growth direct = rrt::grow(spaceInformation(), counter(), *startTree_, 0,
+        const rrt::Growth direct = rrt::grow(spaceInformation(), *motion, counter(), *startTree_, 0,
                                              goalState->state(), rrt::GrowMode::Connect, stepSize_);
         if (direct.result == rrt::GrowResult::Reached && finish(direct.last, 0, 0))
         {
@@ -115,7 +136,7 @@ PlannerResult BiRrt::doSolve(const ProblemDefinition& problem, Termination& term
                 {
                     const long near = goalTree_->nearest(*goal);
                     const rrt::Growth joined =
-                        rrt::grow(spaceInformation(), counter(), *goalTree_, near, *goal,
+                        rrt::grow(spaceInformation(), *motion, counter(), *goalTree_, near, *goal,
                                   rrt::GrowMode::ConnectComplete, stepSize_);
                     if (joined.result == rrt::GrowResult::Reached)
                         root = joined.last;
@@ -123,7 +144,7 @@ PlannerResult BiRrt::doSolve(const ProblemDefinition& problem, Termination& term
                 if (root < 0)
                     root = goalTree_->add(*goal, -1);
                 const long near = startTree_->nearest(*goal);
-                const rrt::Growth toGoal = rrt::grow(spaceInformation(), counter(), *startTree_,
+                const rrt::Growth toGoal = rrt::grow(spaceInformation(), *motion, counter(), *startTree_,
                                                      near, *goal, modeB, stepSize_);
                 if (toGoal.result == rrt::GrowResult::Reached && finish(toGoal.last, root, iteration))
                     break;
@@ -133,12 +154,12 @@ PlannerResult BiRrt::doSolve(const ProblemDefinition& problem, Termination& term
         const State sample = space().sampleUniform(rng);
         if (!isValid(sample))
             continue;
-        const rrt::Growth a = rrt::grow(spaceInformation(), counter(), *grown,
+        const rrt::Growth a = rrt::grow(spaceInformation(), *motion, counter(), *grown,
                                         grown->nearest(sample), sample, modeA, stepSize_);
         if (a.result != rrt::GrowResult::Failed)
         {
             const State& meet = grown->state(a.last);
-            const rrt::Growth b = rrt::grow(spaceInformation(), counter(), *other,
+            const rrt::Growth b = rrt::grow(spaceInformation(), *motion, counter(), *other,
                                             other->nearest(meet), meet, modeB, stepSize_);
             const bool grownIsStart = grown == startTree_.get();
             if (b.result == rrt::GrowResult::Reached &&

@@ -163,6 +163,12 @@ long addAlong(Tree& tree, const StateSpace& space, long from, const State& to, d
 Growth grow(const SpaceInformation& si, CheckCounter& counter, Tree& tree, long from,
             const State& target, GrowMode mode, double stepSize)
 {
+    return grow(si, si.motionValidator(), counter, tree, from, target, mode, stepSize);
+}
+
+Growth grow(const SpaceInformation& si, const MotionValidator& motion, CheckCounter& counter,
+            Tree& tree, long from, const State& target, GrowMode mode, double stepSize)
+{
     const StateSpace& space = si.space();
     Growth growth;
     growth.last = from;
@@ -180,7 +186,7 @@ Growth grow(const SpaceInformation& si, CheckCounter& counter, Tree& tree, long 
         const bool reaches = distance <= stepSize;
         const State to =
             reaches ? target : space.interpolate(tree.state(from), target, stepSize / distance);
-        if (!si.checkMotion(tree.state(from), to, &counter))
+        if (!motion.checkMotion(tree.state(from), to, &counter))
             return growth;
         growth.last = tree.add(to, from);
         growth.result = reaches ? GrowResult::Reached : GrowResult::Partial;
@@ -188,7 +194,7 @@ Growth grow(const SpaceInformation& si, CheckCounter& counter, Tree& tree, long 
     }
     case GrowMode::Connect:
     {
-        const MotionProgress progress = si.walkMotion(tree.state(from), target, &counter);
+        const MotionProgress progress = motion.walkMotion(tree.state(from), target, &counter);
         if (progress.fraction <= 0.0)
             return growth;
         growth.last = addAlong(tree, space, from, target, progress.fraction,
@@ -197,7 +203,7 @@ Growth grow(const SpaceInformation& si, CheckCounter& counter, Tree& tree, long 
         return growth;
     }
     case GrowMode::ConnectComplete:
-        if (!si.checkMotion(tree.state(from), target, &counter))
+        if (!motion.checkMotion(tree.state(from), target, &counter))
             return growth;
         growth.last = addAlong(tree, space, from, target, 1.0, target, stepSize);
         growth.result = GrowResult::Reached;

@@ -79,6 +79,10 @@ class Tree
 /// previous one. Motions are checked by the space information's motion validator.
 Growth grow(const SpaceInformation& si, CheckCounter& counter, Tree& tree, long from,
             const State& target, GrowMode mode, double stepSize);
+/// The same with motions checked by `motion` (e.g. a coarser validator of a lazy search, whose
+/// paths the final re-check completes).
+Growth grow(const SpaceInformation& si, const MotionValidator& motion, CheckCounter& counter,
+            Tree& tree, long from, const State& target, GrowMode mode, double stepSize);
 
 /// Whether the search ends before iteration `iteration`: the termination condition or the
 /// planner's own max_iterations (0: none). When it does, `result` says why (a Timeout).

@@ -20,8 +20,9 @@ class Tree;
 /// search, as IK-RRT). Parameters: mode_a, mode_b (how the tree grown towards a random state
 /// and the other tree grow: extend | connect | connect-complete, both connect by default),
 /// step_size (1.0, the longest tree edge), goal_probability (0.1: the chance per iteration of
-/// sampling a new goal root, with a GoalSampler), seed, max_iterations (0: only the
-/// termination condition).
+/// sampling a new goal root, with a GoalSampler), lazy_factor (the trees check motions this
+/// many resolutions apart, the final re-check completes a joining path; 1: Simox's checks),
+/// seed, max_iterations (0: only the termination condition).
 class SIMOX_CORE_EXPORT BiRrt : public Planner
 {
   public:
@@ -44,6 +45,7 @@ class SIMOX_CORE_EXPORT BiRrt : public Planner
     std::string modeB_ = "connect";
     double stepSize_ = 1.0;
     double goalProbability_ = 0.1;
+    double lazyFactor_ = 1.0;
     std::uint64_t seed_ = 0;
     std::uint64_t maxIterations_ = 0;
     std::unique_ptr<rrt::Tree> startTree_;

@@ -1,0 +1,61 @@
+#include <simox/planning/robot_clearance.hpp>
+
+#include <simox/core/exception.hpp>
+
+#include <algorithm>
+#include <utility>
+
+namespace simox::planning
+{
+
+RobotClearance::RobotClearance(std::shared_ptr<const RobotStateValidityChecker> checker)
+    : checker_(std::move(checker))
+{
+    if (!checker_)
+        throw Exception("RobotClearance: expected a validity checker, got null");
+    const collision::CollisionWorld& world = checker_->world();
+    const model::RobotModel& robot = *world.robot();
+    if (robot.hasPropagations())
+        throw Exception("RobotClearance: robot '" + robot.name() +
+                        "' propagates joint values; the displacement bounds do not cover that");
+    const std::vector<model::NodeIndex>& joints = checker_->joints();
+    bounds_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints.size()));
+    for (std::size_t i = 0; i < joints.size(); ++i)
+    {
+        const model::NodeIndex joint = joints[i];
+        if (robot.node(joint).joint.type == model::JointType::Prismatic)
+        {
+            bounds_[static_cast<Eigen::Index>(i)] = robot.node(joint).joint.axis.norm();
+            continue;
+        }
+        double lever = 0.0;
+        for (const collision::Body& body : world.bodies())
+        {
+            if (body.node == model::kNoIndex || !robot.isAncestorOrSelf(joint, body.node))
+                continue;
+            // The node's origin is at most the sum of the offsets below the joint from the
+            // joint's origin, whatever the joints in between do.
+            double reach = 0.0;
+            for (model::NodeIndex n = body.node; n != joint; n = robot.node(n).parent)
+                reach += robot.node(n).localTransform.translation().norm();
+            const Eigen::Vector3d lo = body.localBounds.min.cast<double>();
+            const Eigen::Vector3d hi = body.localBounds.max.cast<double>();
+            const Eigen::Vector3d centre = body.pose * (0.5 * (lo + hi));
+            reach += centre.norm() + 0.5 * (hi - lo).norm();
+            lever = std::max(lever, reach);
+        }
+        bounds_[static_cast<Eigen::Index>(i)] = lever;
+    }
+}
+
+double RobotClearance::clearance(const State& state, double enough) const
+{
+    const model::RobotData data = checker_->dataAt(state);
+    collision::WorldDistanceRequest request;
+    request.scope.pairs = checker_->pairSet();
+    request.upperBound = std::max(0.0, enough);
+    const double d = checker_->world().distance(data, request).distance;
+    return std::max(0.0, d);
+}
+
+} // namespace simox::planning
