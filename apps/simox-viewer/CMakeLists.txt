@@ -20,6 +20,8 @@ add_library(simox-viewer-ui STATIC
   grasp_panel.cpp
   planning_session.cpp
   planning_panel.cpp
+  grasp_planning_session.cpp
+  grasp_planning_panel.cpp
   main_window.cpp
   screenshot_run.cpp)
 set_target_properties(simox-viewer-ui PROPERTIES AUTOMOC ON)

@@ -2,6 +2,7 @@
 
 #include "eef_panel.hpp"
 #include "grasp_panel.hpp"
+#include "grasp_planning_panel.hpp"
 #include "joint_panel.hpp"
 #include "loaded_model.hpp"
 #include "model_tree.hpp"
@@ -60,6 +61,8 @@ void MainWindow::createPanels()
     dock("Grasps", graspPanel_, Qt::RightDockWidgetArea);
     planningPanel_ = new PlanningPanel(this);
     dock("Planning", planningPanel_, Qt::LeftDockWidgetArea);
+    graspPlanningPanel_ = new GraspPlanningPanel(this);
+    dock("Grasp planning", graspPlanningPanel_, Qt::LeftDockWidgetArea);
 
     connect(tree_, &ModelTree::statusMessage, this, &MainWindow::showStatus);
     connect(jointPanel_, &JointPanel::jointValuesChanged, this, &MainWindow::refreshScene);
@@ -78,6 +81,10 @@ void MainWindow::createPanels()
             });
     connect(planningPanel_, &PlanningPanel::pathChanged, this, &MainWindow::refreshScene);
     connect(planningPanel_, &PlanningPanel::statusMessage, this, &MainWindow::showStatus);
+    connect(graspPlanningPanel_, &GraspPlanningPanel::jointValuesChanged, this,
+            [this] { jointPanel_->refreshFromRobots(); });
+    connect(graspPlanningPanel_, &GraspPlanningPanel::graspChanged, this, &MainWindow::refreshScene);
+    connect(graspPlanningPanel_, &GraspPlanningPanel::statusMessage, this, &MainWindow::showStatus);
     connect(graspPanel_, &GraspPanel::selectionChanged, this,
             [this](int graspSet, bool showHand)
             {
@@ -173,6 +180,7 @@ void MainWindow::modelChanged()
     eefPanel_->setModel(model_.get());
     graspPanel_->setModel(model_.get(), settings_);
     planningPanel_->setModel(model_.get());
+    graspPlanningPanel_->setModel(model_.get());
     content_ = nullptr; // new items: rebuild
     refreshScene();
 }
@@ -188,6 +196,7 @@ void MainWindow::refreshScene()
 {
     drawList_ = model_ ? model_->draw(settings_) : simox::visualization::DrawList{};
     planningPanel_->drawPath(drawList_);
+    graspPlanningPanel_->drawGrasp(drawList_);
     tree_->refreshJointValues();
     if (content_ && simox::osgviz::updateTransforms(*content_, drawList_))
     {
@@ -237,7 +246,7 @@ void MainWindow::saveScreenshot(const std::string& path)
 void MainWindow::openFileDialog()
 {
     const QString file = QFileDialog::getOpenFileName(
-        this, "Open a robot, object or scene", QString(), "Simox files (*.xml);;All files (*)");
+        this, "Open a robot, object or scene", QString(), "Robots, objects, scenes (*.xml *.urdf);;All files (*)");
     if (file.isEmpty())
         return;
     try

@@ -1,6 +1,6 @@
 #pragma once
 // The viewer's window: the OSG view in the middle, the model tree, joint sliders, end effector
-// grasp and planning panels around it, File and View menus.
+// grasp, planning and grasp-planning panels around it, File and View menus.
 
 #include "view_settings.hpp"
 
@@ -27,6 +27,7 @@ namespace simox::viewer
 
 class EndEffectorPanel;
 class GraspPanel;
+class GraspPlanningPanel;
 class JointPanel;
 class LoadedModel;
 class ModelTree;
@@ -65,6 +66,7 @@ class MainWindow : public QMainWindow
     JointPanel& jointPanel() { return *jointPanel_; }
     EndEffectorPanel& endEffectorPanel() { return *eefPanel_; }
     PlanningPanel& planningPanel() { return *planningPanel_; }
+    GraspPlanningPanel& graspPlanningPanel() { return *graspPlanningPanel_; }
     const simox::visualization::DrawList& drawList() const { return drawList_; }
     /// How often the scene graph was built from scratch (joint moves should not rebuild).
     int sceneRebuilds() const { return sceneRebuilds_; }
@@ -90,6 +92,7 @@ class MainWindow : public QMainWindow
     EndEffectorPanel* eefPanel_ = nullptr;
     GraspPanel* graspPanel_ = nullptr;
     PlanningPanel* planningPanel_ = nullptr;
+    GraspPlanningPanel* graspPlanningPanel_ = nullptr;
     QAction* fullAction_ = nullptr;
     QAction* collisionAction_ = nullptr;
     QAction* collisionDataAction_ = nullptr;

@@ -11,3 +11,9 @@ simox_add_test(test_viewer_window SOURCES test_viewer_window.cpp test_viewer_opt
 
 # The planning panel's logic (PlanningSession): needs no display.
 simox_add_test(test_planning_session SOURCES test_planning_session.cpp LIBS simox-viewer-ui)
+
+# The grasp-planning panel's logic (GraspPlanningSession): needs no display.
+simox_add_test(test_grasp_planning_session SOURCES test_grasp_planning_session.cpp LIBS simox-viewer-ui)
+if(TARGET simox-mesh-loader-coin)
+  add_dependencies(test_grasp_planning_session simox-mesh-loader-coin)
+endif()

@@ -1,8 +1,9 @@
 // The viewer's window driven like a user: load, move a slider, switch modes and frames, use
-// the end effector and planning panels, grab the view. Runs under the HeadlessDisplay (Xvfb) when there is
+// the end effector, planning and grasp-planning panels, grab the view. Runs under the HeadlessDisplay (Xvfb) when there is
 // no display.
 
 #include "eef_panel.hpp"
+#include "grasp_planning_panel.hpp"
 #include "joint_panel.hpp"
 #include "loaded_model.hpp"
 #include "main_window.hpp"
@@ -30,6 +31,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 namespace
@@ -273,6 +275,60 @@ TEST_F(ViewerWindowTest, PlanningPanelPlansInTheSceneAndPlaysThePathOnTheSliders
     EXPECT_NEAR(window.jointPanel().sliderFor("Joint2")->value(), 572, 1);
     playback->setValue(0);
     EXPECT_NEAR(robot->getRobotNode("Joint2")->getJointValue(), 0.0, 1e-4);
+}
+
+TEST_F(ViewerWindowTest, GraspPlanningPanelPlansStepsAndDrawsTheHandAtEachGrasp)
+{
+    MainWindow window;
+    window.openFile(std::string(SIMOX_PROJECT_DATA_DIR) + "/objects/ball.xml");
+    window.setViewSize(200, 200);
+    window.show();
+    QElapsedTimer timer;
+    timer.start();
+    while (!window.view().context() && timer.elapsed() < 10000)
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    simox::viewer::GraspPlanningPanel& panel = window.graspPlanningPanel();
+    EXPECT_EQ(panel.session(), nullptr) << "an object alone has no hand";
+    EXPECT_TRUE(panel.statusText().startsWith("No end effector")) << panel.statusText().toStdString();
+    panel.loadHand(std::string(SIMOX_PROJECT_DATA_DIR) + "/robots/demo_arm/demo_hand.xml");
+    ASSERT_NE(panel.session(), nullptr) << panel.statusText().toStdString();
+    auto* eefs = panel.findChild<QComboBox*>("grasp-planning-eef");
+    auto* preshapes = panel.findChild<QComboBox*>("grasp-planning-preshape");
+    auto* next = panel.findChild<QPushButton*>("grasp-planning-next");
+    auto* previous = panel.findChild<QPushButton*>("grasp-planning-previous");
+    ASSERT_TRUE(eefs && preshapes && next && previous);
+    EXPECT_EQ(eefs->currentText(), "DemoHand: Hand");
+    EXPECT_EQ(preshapes->currentText(), "Open");
+    window.frameAll();
+    const std::size_t pointsBefore = window.drawList().points.size();
+    const simox::visualization::Image before = window.renderImage();
+
+    panel.setPlanSettings(2, 60.0, 4);
+    ASSERT_TRUE(panel.startPlan()) << panel.statusText().toStdString();
+    panel.waitForPlan();
+    ASSERT_EQ(panel.session()->grasps().size(), 2u) << panel.statusText().toStdString();
+    EXPECT_TRUE(panel.statusText().startsWith("2 of 2 grasps in ")) << panel.statusText().toStdString();
+    // The first grasp is shown: its contacts are drawn, the text names its quality.
+    EXPECT_EQ(panel.shownGrasp(), 0);
+    const simox::grasping::Grasp& first = panel.session()->grasps()[0];
+    EXPECT_EQ(window.drawList().points.size(), pointsBefore + first.contacts.size());
+    EXPECT_TRUE(panel.graspText().contains("(1 of 2): quality ")) << panel.graspText().toStdString();
+    EXPECT_TRUE(panel.graspText().contains(", force closure, ")) << panel.graspText().toStdString();
+    EXPECT_FALSE(previous->isEnabled());
+    ASSERT_TRUE(next->isEnabled());
+    next->click();
+    EXPECT_EQ(panel.shownGrasp(), 1);
+    EXPECT_FALSE(next->isEnabled());
+    EXPECT_TRUE(previous->isEnabled());
+    EXPECT_TRUE(panel.graspText().contains("(2 of 2)")) << panel.graspText().toStdString();
+    // The picture changes: the hand moved onto the ball, contacts and cones are drawn.
+    const simox::visualization::Image after = window.renderImage();
+    ASSERT_EQ(after.width, before.width);
+    ASSERT_EQ(after.height, before.height);
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i + 3 < after.rgba.size(); i += 4)
+        changed += std::memcmp(&after.rgba[i], &before.rgba[i], 3) != 0;
+    EXPECT_GT(changed, after.rgba.size() / 4 / 50);
 }
 
 } // namespace
