@@ -8,7 +8,7 @@ foreach(plugin simox-collision-fcl simox-collision-bullet simox-mesh-loader-coin
     add_dependencies(test_grasp_closing ${plugin})
   endif()
 endforeach()
-simox_add_test(test_grasp_planner SOURCES test_grasp_planner.cpp)
+simox_add_test(test_grasp_planner SOURCES test_grasp_planner.cpp test_close_actors_clearance.cpp)
 if(TARGET simox-mesh-loader-coin)
   add_dependencies(test_grasp_planner simox-mesh-loader-coin)
 endif()

@@ -76,6 +76,74 @@ bool hasContact(const std::vector<ContactInfo>& contacts, model::NodeIndex link,
                        { return c.link == link && c.target == target; });
 }
 
+/// A measured clearance of one pair set: while the joints' motion since the measurement cannot
+/// have closed it (HandWorld::Reach), a collision query of the set would say "free" and is
+/// skipped. Close to contact (less than two rounds of steps left) the queries are made again;
+/// measuring resumes after a run of free queries, waiting longer each time it was in vain.
+struct Clearance
+{
+    bool known = false;
+    bool measuring = true;
+    double distance = 0.0;
+    Eigen::VectorXd reference;
+    int freeQueries = 0;
+    int wait = 4;
+
+    double motionSince(const std::vector<HandWorld::Reach>& reach, const Eigen::VectorXd& q) const
+    {
+        double moved = 0.0;
+        for (const HandWorld::Reach& r : reach)
+            moved += r.perUnit * std::abs(q[r.joint] - reference[r.joint]);
+        return moved;
+    }
+};
+
+/// Whether a collision query of `pairs` (movable by `reach`) can be answered "free" without
+/// the backend; measures the clearance when it is due. Counts distance queries in `queries`.
+bool certainlyFree(const HandWorld& hand, const model::RobotData& data,
+                   const collision::PairSet& pairs, const std::vector<HandWorld::Reach>& reach,
+                   const std::vector<Pose>* targetPoses, double roundMotion, Clearance& c,
+                   std::size_t& queries, collision::WorldScratch& scratch, bool enabled)
+{
+    if (!enabled)
+        return false;
+    const double margin = hand.clearanceMargin();
+    if (c.known && c.motionSince(reach, data.q) < c.distance - margin)
+        return true;
+    if (!c.measuring)
+        return false;
+    collision::WorldDistanceRequest request;
+    request.scope.pairs = &pairs;
+    request.scope.objectPoses = targetPoses;
+    // Farther than some 50 rounds of motion needs no exact answer (cheaper to measure).
+    if (roundMotion > 0.0)
+        request.upperBound = 50.0 * roundMotion + margin;
+    ++queries;
+    const collision::WorldDistanceResult d = hand.world().distance(data, request, scratch);
+    c.known = true;
+    c.distance = std::min(d.distance, request.upperBound);
+    c.reference = data.q;
+    if (c.distance < 2.0 * roundMotion + margin)
+    {
+        c.measuring = false;
+        c.freeQueries = 0;
+    }
+    return c.distance > margin;
+}
+
+/// After a query the backend answered: a run of free answers while close resumes measuring.
+void answered(Clearance& c, bool collides)
+{
+    if (c.measuring)
+        return;
+    c.freeQueries = collides ? 0 : c.freeQueries + 1;
+    if (c.freeQueries >= c.wait)
+    {
+        c.measuring = true;
+        c.wait *= 2;
+    }
+}
+
 struct MovingJoint
 {
     model::NodeIndex node;
@@ -101,6 +169,21 @@ CloseActorsResult moveActors(const HandWorld& hand, model::RobotData& data,
         for (const HandWorld::ActorJoint& j : actor.joints)
             joints.back().push_back({j.node, sign * j.direction});
     }
+
+    // What one round of steps of each actor can move its pairs at most.
+    std::vector<double> targetRound(joints.size(), 0.0), handRound(joints.size(), 0.0);
+    for (std::size_t a = 0; a < joints.size(); ++a)
+        for (const MovingJoint& j : joints[a])
+        {
+            const model::JointIndex q = model.node(j.node).jointIndex;
+            for (const HandWorld::Reach& r : hand.actors()[a].targetReach)
+                if (r.joint == q)
+                    targetRound[a] += r.perUnit * step;
+            for (const HandWorld::Reach& r : hand.actors()[a].handReach)
+                if (r.joint == q)
+                    handRound[a] += r.perUnit * step;
+        }
+    std::vector<Clearance> targetClearance(joints.size()), handClearance(joints.size());
 
     CloseActorsResult result;
     collision::WorldCollisionRequest targetQuery;
@@ -155,16 +238,25 @@ CloseActorsResult moveActors(const HandWorld& hand, model::RobotData& data,
                     model::setJointValue(model, data, joint.node, after);
                     const HandWorld::Actor& actor = hand.actors()[a];
                     targetQuery.scope.pairs = &actor.againstTargets;
-                    ++result.collisionQueries;
-                    const collision::WorldCollisionResult hits =
-                        actor.againstTargets.empty()
-                            ? collision::WorldCollisionResult{}
-                            : world.collide(data, targetQuery, scratch);
+                    collision::WorldCollisionResult hits;
+                    if (!actor.againstTargets.empty() &&
+                        !certainlyFree(hand, data, actor.againstTargets, actor.targetReach,
+                                       request.targetPoses, targetRound[a], targetClearance[a],
+                                       result.distanceQueries, scratch, request.useClearance))
+                    {
+                        ++result.collisionQueries;
+                        hits = world.collide(data, targetQuery, scratch);
+                        answered(targetClearance[a], hits.collision);
+                    }
                     bool collides = hits.collision;
-                    if (!collides && !actor.againstHand.empty())
+                    if (!collides && !actor.againstHand.empty() &&
+                        !certainlyFree(hand, data, actor.againstHand, actor.handReach,
+                                       request.targetPoses, handRound[a], handClearance[a],
+                                       result.distanceQueries, scratch, request.useClearance))
                     {
                         ++result.collisionQueries;
                         collides = world.inCollision(data, &actor.againstHand, scratch);
+                        answered(handClearance[a], collides);
                     }
                     if (collides)
                     {

@@ -2,6 +2,8 @@
 #include <simox/core/exception.hpp>
 #include <simox/grasping/hand_world.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace simox::grasping
@@ -32,6 +34,71 @@ void checkMesh(const HandTarget& target, const char* what)
                        "': expected a collision mesh with triangles, got 0 triangles");
     SIMOX_THROW_IF(!target.pose.matrix().allFinite(),
                    std::string(what) + " '" + target.name + "': its pose is not finite");
+}
+
+/// The farthest a point of `body` can be from the origin of `ancestor`'s frame, over every
+/// value of the joints between them (mm): the fixed translations on the way, the prismatic
+/// strokes, and the body's box seen from its node.
+double reachFrom(const model::RobotModel& model, const collision::Body& body,
+                 model::NodeIndex ancestor)
+{
+    double farthestCorner = 0.0;
+    const Eigen::Vector3d lo = body.localBounds.min.cast<double>();
+    const Eigen::Vector3d hi = body.localBounds.max.cast<double>();
+    for (int c = 0; c < 8; ++c)
+    {
+        const Eigen::Vector3d corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                                     (c & 4) ? hi.z() : lo.z());
+        farthestCorner = std::max(farthestCorner, (body.pose * corner).norm());
+    }
+    double reach = farthestCorner;
+    for (model::NodeIndex n = body.node; n != ancestor; n = model.node(n).parent)
+    {
+        const model::Node& node = model.node(n);
+        reach += node.localTransform.translation().norm();
+        if (node.joint.type == model::JointType::Prismatic)
+            reach += std::max(std::abs(node.joint.limits.lo + node.joint.offset),
+                              std::abs(node.joint.limits.hi + node.joint.offset)) *
+                     node.joint.axis.norm();
+    }
+    return reach;
+}
+
+bool isAncestorOrSelf(const model::RobotModel& model, model::NodeIndex ancestor,
+                      model::NodeIndex node)
+{
+    return node >= ancestor && node < model.node(ancestor).subtreeEnd;
+}
+
+/// Per movable joint: the most it can move the two bodies of any pair towards each other per
+/// unit of its value (a revolute joint moves a point at distance r from its origin by at most
+/// r * |dq|, a prismatic one by |axis| * |dq|). Bodies without a node (targets) do not move.
+std::vector<HandWorld::Reach> pairReach(const model::RobotModel& model,
+                                        const collision::CollisionWorld& world,
+                                        const collision::PairSet& pairs)
+{
+    std::vector<HandWorld::Reach> result;
+    for (model::NodeIndex k = 0; k < static_cast<model::NodeIndex>(model.numberOfNodes()); ++k)
+    {
+        const model::Node& joint = model.node(k);
+        if (!joint.joint.isMovable() || joint.jointIndex == model::kNoIndex)
+            continue;
+        auto bodyReach = [&](collision::BodyIndex b)
+        {
+            const collision::Body& body = world.body(b);
+            if (body.node == model::kNoIndex || !isAncestorOrSelf(model, k, body.node))
+                return 0.0;
+            if (joint.joint.type == model::JointType::Prismatic)
+                return joint.joint.axis.norm();
+            return reachFrom(model, body, k);
+        };
+        double most = 0.0;
+        for (const collision::BodyPair& pair : pairs.pairs())
+            most = std::max(most, bodyReach(pair.first) + bodyReach(pair.second));
+        if (most > 0.0)
+            result.push_back({joint.jointIndex, most});
+    }
+    return result;
 }
 
 } // namespace
@@ -125,6 +192,12 @@ HandWorld::HandWorld(std::shared_ptr<const model::RobotModel> model, const std::
         SIMOX_THROW_IF(!onPqp && !body.mesh,
                        "hand world: body '" + body.name + "' has no mesh to measure contacts on");
         contactModels_.push_back(onPqp ? body.model : contactBackend_->createModel(*body.mesh));
+    }
+    clearanceMargin_ = onPqp ? 1e-3 : 1.0;
+    for (Actor& actor : actors_)
+    {
+        actor.targetReach = pairReach(*model_, *world_, actor.againstTargets);
+        actor.handReach = pairReach(*model_, *world_, actor.againstHand);
     }
     const collision::BodyGroup handGroup = world_->robotBodies();
     handAgainstTargets_ = world_->pairsBetween(handGroup, targetGroup);

@@ -29,6 +29,10 @@ struct CloseActorsRequest
     ActorMotion motion = ActorMotion::Close;
     /// Poses of the targets by index; null: where they were added. Size: numberOfTargets().
     const std::vector<Pose>* targetPoses = nullptr;
+    /// Skip the collision queries that a measured clearance answers (meant to give the same
+    /// joint values and contacts with fewer queries; docs/grasping.md). Off by default until
+    /// tests/grasping/test_close_actors_clearance.cpp has been run against it.
+    bool useClearance = false;
 };
 
 struct CloseActorsResult
@@ -39,6 +43,10 @@ struct CloseActorsResult
     int runs = 0;
     /// Collision queries made (for benchmarks).
     std::size_t collisionQueries = 0;
+    /// Distance queries made: a measured clearance answers the collision queries of the steps
+    /// that cannot close it (HandWorld::Reach), so those are not made; the contacts and joint
+    /// values are the same as with every query made.
+    std::size_t distanceQueries = 0;
 };
 
 /// Steps every moving joint of every actor, one joint at a time, and after each step tests the

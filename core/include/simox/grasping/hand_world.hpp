@@ -44,6 +44,14 @@ class SIMOX_CORE_EXPORT HandWorld
         model::NodeIndex node = model::kNoIndex;
         double direction = 1.0;
     };
+    /// How far a joint's motion can move the bodies of a pair set: a change dq of joint
+    /// `joint` (an index into RobotData::q) moves the two bodies of any pair towards each
+    /// other by at most perUnit * |dq| (mm), whatever the other joints' values.
+    struct Reach
+    {
+        model::JointIndex joint = model::kNoIndex;
+        double perUnit = 0.0;
+    };
     /// What closing one actor checks.
     struct Actor
     {
@@ -53,6 +61,10 @@ class SIMOX_CORE_EXPORT HandWorld
         /// Bodies with the Actors bit against the other actors, with the Static bit against
         /// the statics.
         collision::PairSet againstHand;
+        /// The joints that move the bodies of againstTargets / againstHand, with their reach
+        /// (closeActors skips the queries that a measured clearance already answers).
+        std::vector<Reach> targetReach;
+        std::vector<Reach> handReach;
     };
 
     /// Throws simox::Exception for a null model or backend, an unknown end effector ("expected
@@ -90,6 +102,11 @@ class SIMOX_CORE_EXPORT HandWorld
     {
         return *contactModels_[body];
     }
+    /// The clearance (mm) a measured distance must keep beyond the bodies' possible motion
+    /// before closeActors takes a collision query as answered "free": 1e-3 on pqp (its
+    /// distance and collision tests share the triangles), 1 on other backends (their collision
+    /// margins).
+    double clearanceMargin() const { return clearanceMargin_; }
 
   private:
     std::shared_ptr<const model::RobotModel> model_;
@@ -102,6 +119,7 @@ class SIMOX_CORE_EXPORT HandWorld
     collision::PairSet handAgainstObstacles_;
     std::shared_ptr<const collision::CollisionBackend> contactBackend_;
     std::vector<std::shared_ptr<const collision::CollisionModel>> contactModels_;
+    double clearanceMargin_ = 1.0;
 };
 
 using HandWorldPtr = std::shared_ptr<const HandWorld>;
