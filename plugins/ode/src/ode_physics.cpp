@@ -260,14 +260,17 @@ class OdeWorld final : public BackendWorld
             return dCreateCylinder(space_, s.radius, s.height);
         case ShapeSpec::Kind::ConvexHull:
         {
+            // ODE wants the geom's origin inside the hull: vertices relative to their centroid
+            // (odeShapePose moves the geom there).
+            const Eigen::Vector3d c = centroid(s);
             auto mesh = std::make_unique<MeshData>();
             for (const Eigen::Vector3d& v : s.vertices)
-                mesh->vertices.insert(mesh->vertices.end(), {v.x(), v.y(), v.z()});
+                mesh->vertices.insert(mesh->vertices.end(), {v.x() - c.x(), v.y() - c.y(), v.z() - c.z()});
             for (const auto& t : s.triangles)
             {
                 const Eigen::Vector3d n =
                     (s.vertices[t[1]] - s.vertices[t[0]]).cross(s.vertices[t[2]] - s.vertices[t[0]]).normalized();
-                mesh->planes.insert(mesh->planes.end(), {n.x(), n.y(), n.z(), n.dot(s.vertices[t[0]])});
+                mesh->planes.insert(mesh->planes.end(), {n.x(), n.y(), n.z(), n.dot(s.vertices[t[0]] - c)});
                 mesh->polygons.insert(mesh->polygons.end(), {3u, t[0], t[1], t[2]});
             }
             dGeomID geom = dCreateConvex(space_, mesh->planes.data(),
@@ -295,9 +298,19 @@ class OdeWorld final : public BackendWorld
         throw simox::Exception("ode: unknown shape kind");
     }
 
-    /// The shape's pose with ODE's cylinder axis (z) turned onto Simox's (y).
+    /// The shape's pose with ODE's cylinder axis (z) turned onto Simox's (y), a hull's at its centroid.
+    static Eigen::Vector3d centroid(const ShapeSpec& s)
+    {
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        for (const Eigen::Vector3d& v : s.vertices)
+            c += v;
+        return s.vertices.empty() ? c : Eigen::Vector3d(c / static_cast<double>(s.vertices.size()));
+    }
+
     static simox::Pose odeShapePose(const ShapeSpec& s)
     {
+        if (s.kind == ShapeSpec::Kind::ConvexHull)
+            return s.pose * simox::Pose(Eigen::Translation3d(centroid(s)));
         if (s.kind != ShapeSpec::Kind::Cylinder)
             return s.pose;
         return s.pose * simox::Pose(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()));
