@@ -45,6 +45,10 @@ struct Row
     std::size_t faces = 0;
     double owsMs = 0.0;
     std::vector<double> closeUs, qualityUs, evaluationUs;
+    /// The quality of the force-closure samples alone (a hull each; the others are mostly
+    /// refused by separateOrigin in microseconds).
+    std::vector<double> qualityClosureUs;
+    std::vector<double> queries;
     std::size_t planned = 0;
     double planSeconds = 0.0;
     std::size_t attempts = 0;
@@ -126,14 +130,17 @@ int main(int argc, char** argv)
             Clock::time_point t = Clock::now();
             grasping::CloseActorsResult closed = grasping::closeActors(*hand, data, 0.02, scratch);
             row.closeUs.push_back(nsSince(t) / 1e3);
+            row.queries.push_back(static_cast<double>(closed.collisionQueries));
             // The quality of those contacts.
             grasping::addStaticPartContacts(*hand, data, 0, -approach.normal, closed.contacts);
             grasping::GraspQualityInput input;
             input.contacts = grasping::toGraspContacts(closed.contacts, Pose::Identity());
             input.object = graspObject.get();
             t = Clock::now();
-            quality->evaluate(input);
+            const grasping::GraspQualityResult rated = quality->evaluate(input);
             row.qualityUs.push_back(nsSince(t) / 1e3);
+            if (rated.forceClosure)
+                row.qualityClosureUs.push_back(row.qualityUs.back());
             // The whole evaluation from the same open pose.
             data = open;
             t = Clock::now();
@@ -151,7 +158,7 @@ int main(int argc, char** argv)
         rows.push_back(std::move(row));
     }
 
-    std::vector<double> closeUs, qualityUs, evaluationUs;
+    std::vector<double> closeUs, qualityUs, evaluationUs, qualityClosureUs, queries;
     double owsMs = 0.0, planSeconds = 0.0;
     std::size_t planned = 0;
     for (const Row& r : rows)
@@ -159,6 +166,9 @@ int main(int argc, char** argv)
         closeUs.insert(closeUs.end(), r.closeUs.begin(), r.closeUs.end());
         qualityUs.insert(qualityUs.end(), r.qualityUs.begin(), r.qualityUs.end());
         evaluationUs.insert(evaluationUs.end(), r.evaluationUs.begin(), r.evaluationUs.end());
+        qualityClosureUs.insert(qualityClosureUs.end(), r.qualityClosureUs.begin(),
+                                r.qualityClosureUs.end());
+        queries.insert(queries.end(), r.queries.begin(), r.queries.end());
         owsMs = std::max(owsMs, r.owsMs);
         planSeconds += r.planSeconds;
         planned += r.planned;
@@ -169,33 +179,44 @@ int main(int argc, char** argv)
         std::printf("{\n  \"backend\": \"%s\", \"threads\": %u,\n  \"evaluation_us_median\": %.1f,\n"
                     "  \"close_actors_us_median\": %.1f,\n  \"quality_us_median\": %.1f,\n"
                     "  \"object_wrench_space_ms\": %.1f,\n  \"planned_grasps_per_s\": %.2f,\n"
+                    "  \"quality_force_closure_us_median\": %.1f,\n"
+                    "  \"force_closure_samples\": %zu, \"samples\": %zu,\n"
+                    "  \"close_actors_queries_median\": %.0f,\n"
                     "  \"objects\": [\n",
                     backendName.c_str(), threads, median(evaluationUs), median(closeUs),
-                    median(qualityUs), owsMs, perSecond);
+                    median(qualityUs), owsMs, perSecond, median(qualityClosureUs),
+                    qualityClosureUs.size(), evaluationUs.size(), median(queries));
         for (std::size_t i = 0; i < rows.size(); ++i)
         {
             const Row& r = rows[i];
             std::printf("    {\"object\": \"%s\", \"faces\": %zu, \"object_wrench_space_ms\": %.1f, "
                         "\"evaluation_us_median\": %.1f, \"close_actors_us_median\": %.1f, "
-                        "\"quality_us_median\": %.1f, \"samples\": %zu, \"planned\": %zu, "
+                        "\"quality_us_median\": %.1f, \"quality_force_closure_us_median\": %.1f, "
+                        "\"close_actors_queries_median\": %.0f, "
+                        "\"samples\": %zu, \"force_closure_samples\": %zu, \"planned\": %zu, "
                         "\"attempts\": %zu, \"planned_grasps_per_s\": %.2f}%s\n",
                         r.object.c_str(), r.faces, r.owsMs, median(r.evaluationUs),
-                        median(r.closeUs), median(r.qualityUs), r.evaluationUs.size(), r.planned,
+                        median(r.closeUs), median(r.qualityUs), median(r.qualityClosureUs),
+                        median(r.queries), r.evaluationUs.size(), r.qualityClosureUs.size(), r.planned,
                         r.attempts, r.planSeconds > 0 ? r.planned / r.planSeconds : 0.0,
                         i + 1 < rows.size() ? "," : "");
         }
         std::printf("  ]\n}\n");
         return 0;
     }
-    std::printf("%-12s %6s %9s %12s %12s %11s %8s %9s %8s\n", "object", "faces", "OWS ms",
-                "eval us", "close us", "quality us", "planned", "attempts", "grasp/s");
+    std::printf("%-12s %6s %9s %10s %10s %8s %10s %9s %8s %9s %8s\n", "object", "faces",
+                "OWS ms", "eval us", "close us", "queries", "quality us", "FC us", "FC/all",
+                "attempts", "grasp/s");
     for (const Row& r : rows)
-        std::printf("%-12s %6zu %9.1f %12.1f %12.1f %11.1f %8zu %9zu %8.2f\n", r.object.c_str(),
-                    r.faces, r.owsMs, median(r.evaluationUs), median(r.closeUs),
-                    median(r.qualityUs), r.planned, r.attempts,
+        std::printf("%-12s %6zu %9.1f %10.1f %10.1f %8.0f %10.1f %9.1f %4zu/%-3zu %9zu %8.2f\n",
+                    r.object.c_str(), r.faces, r.owsMs, median(r.evaluationUs), median(r.closeUs),
+                    median(r.queries), median(r.qualityUs), median(r.qualityClosureUs),
+                    r.qualityClosureUs.size(), r.evaluationUs.size(), r.attempts,
                     r.planSeconds > 0 ? r.planned / r.planSeconds : 0.0);
-    std::printf("%-12s %6s %9.1f %12.1f %12.1f %11.1f %8zu %9s %8.2f  (%s, %u threads)\n", "all", "",
-                owsMs, median(evaluationUs), median(closeUs), median(qualityUs), planned, "",
-                perSecond, backendName.c_str(), threads);
+    std::printf("%-12s %6s %9.1f %10.1f %10.1f %8.0f %10.1f %9.1f %4zu/%-3zu %9s %8.2f  (%s, %u "
+                "threads, %zu planned)\n",
+                "all", "", owsMs, median(evaluationUs), median(closeUs), median(queries),
+                median(qualityUs), median(qualityClosureUs), qualityClosureUs.size(),
+                evaluationUs.size(), "", perSecond, backendName.c_str(), threads, planned);
     return 0;
 }

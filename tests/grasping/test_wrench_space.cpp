@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 #include <thread>
 
 using namespace simox::grasping;
@@ -379,4 +380,109 @@ TEST(WrenchSpaceEpsilon, GrowingASubsetGivesTheWholeHullsEpsilon)
     const std::vector<Wrench> oneSide = contactWrenches(top, object.center(), object.size(), settings);
     EXPECT_EQ(wrenchSpaceEpsilon(oneSide, 16).epsilon, 0.0);
     EXPECT_EQ(wrenchHullFacets(oneSide).epsilon(), 0.0);
+}
+
+TEST(SeparateOrigin, HandMadePointSets)
+{
+    // Every point has x >= 1: -x separates them from the origin by at least 1 / |x|-ish.
+    std::vector<Wrench> right;
+    for (int i = 0; i < 12; ++i)
+    {
+        Wrench w = Wrench::Zero();
+        w[0] = 1.0 + 0.1 * i;
+        w[1 + i % 5] = (i % 2 ? 1.0 : -1.0) * (1 + i);
+        right.push_back(w);
+    }
+    const SeparationResult s = separateOrigin(right);
+    ASSERT_TRUE(s.separated);
+    EXPECT_NEAR(s.direction.norm(), 1.0, 1e-12);
+    double highest = -std::numeric_limits<double>::infinity();
+    for (const Wrench& w : right)
+        highest = std::max(highest, s.direction.dot(w));
+    EXPECT_LT(highest, 0.0);
+    EXPECT_NEAR(highest, -s.margin, 1e-12);
+    // The cross polytope (+-e_i) holds the origin: nothing separates it.
+    std::vector<Wrench> cross;
+    for (int k = 0; k < 6; ++k)
+        for (double sign : {1.0, -1.0})
+        {
+            Wrench w = Wrench::Zero();
+            w[k] = sign;
+            cross.push_back(w);
+        }
+    EXPECT_FALSE(separateOrigin(cross, 1000).separated);
+    // The origin on the boundary (a face of the cross polytope shifted to touch it) is not
+    // "separated" either: the hull then says epsilon 0.
+    std::vector<Wrench> touching = cross;
+    for (Wrench& w : touching)
+        w[0] += 1.0;
+    EXPECT_FALSE(separateOrigin(touching, 1000).separated);
+    EXPECT_FALSE(separateOrigin({}).separated);
+    Wrench nan = Wrench::Constant(std::numeric_limits<double>::quiet_NaN());
+    EXPECT_FALSE(separateOrigin({nan, nan}).separated);
+}
+
+TEST(WrenchSpaceMeasure, TheFastPathEqualsTheWholeHullOverRandomContactSets)
+{
+    // 120 random contact sets of 2-6 contacts on a sphere of radius 50 mm (normals tilted up to
+    // 30 degrees; half the sets on one hemisphere, so many are no force closure), rated by the
+    // measures (separateOrigin, then the grown subset hull) and by the whole hull of their
+    // wrenches: the same quality to 1e-9 and the same force closure.
+    const auto sphere = std::make_shared<const simox::geometry::TriMesh>(
+        simox::geometry::tessellate(simox::geometry::Sphere{50.0f}));
+    const GraspObject object(sphere);
+    const WrenchSpaceQuality normalized;
+    const WrenchSpaceRawQuality raw;
+    const ForceClosureQuality closure;
+    const double reference = normalized.objectWrenchSpace(object)->reference;
+    ASSERT_GT(reference, 0.0);
+    std::mt19937_64 random(5);
+    std::normal_distribution<double> gauss;
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    int closed = 0, open = 0, separated = 0;
+    for (int set = 0; set < 120; ++set)
+    {
+        const int count = 2 + static_cast<int>(uniform(random) * 5);
+        const bool hemisphere = set % 2 == 0;
+        GraspQualityInput in;
+        in.object = &object;
+        for (int c = 0; c < count; ++c)
+        {
+            Eigen::Vector3d p(gauss(random), gauss(random), gauss(random));
+            p.normalize();
+            if (hemisphere)
+                p.z() = std::abs(p.z()) + 0.2;
+            p.normalize();
+            Eigen::Vector3d tilt(gauss(random), gauss(random), gauss(random));
+            tilt -= tilt.dot(p) * p;
+            const Eigen::Vector3d n = (p + std::tan(0.5 * uniform(random)) * tilt.normalized()).normalized();
+            in.contacts.push_back(contact(object.center() + 50.0 * p, n));
+        }
+        const std::vector<Wrench> wrenches = normalized.graspWrenches(in);
+        const WrenchHull hull = wrenchHullFacets(wrenches); // the epsilon needs no volume
+        const double epsilon = hull.valid ? hull.epsilon() : 0.0;
+        const bool forceClosure = epsilon > 1e-6;
+        const GraspQualityResult n = normalized.evaluate(in);
+        const GraspQualityResult r = raw.evaluate(in);
+        const GraspQualityResult f = closure.evaluate(in);
+        EXPECT_NEAR(n.quality, epsilon / reference, 1e-9) << "set " << set;
+        EXPECT_NEAR(r.quality, epsilon, 1e-9) << "set " << set;
+        EXPECT_EQ(n.forceClosure, forceClosure) << "set " << set;
+        EXPECT_EQ(r.forceClosure, forceClosure) << "set " << set;
+        EXPECT_EQ(f.quality, forceClosure ? 1.0 : 0.0) << "set " << set;
+        if (n.quality == 0.0)
+        {
+            EXPECT_FALSE(n.reason.empty()) << "set " << set;
+        }
+        (forceClosure ? closed : open) += 1;
+        if (wrenches.size() >= 7 && separateOrigin(wrenches).separated)
+        {
+            ++separated;
+            EXPECT_EQ(epsilon, 0.0) << "set " << set << ": separated, yet the hull holds the origin";
+        }
+    }
+    // Both kinds occur, and the fast refusal answered most of the open ones.
+    EXPECT_GT(closed, 15);
+    EXPECT_GT(open, 15);
+    EXPECT_GT(separated, open / 2);
 }

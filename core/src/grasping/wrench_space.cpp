@@ -312,6 +312,66 @@ EpsilonResult wrenchSpaceEpsilon(const std::vector<Wrench>& points, std::size_t 
     }
 }
 
+SeparationResult separateOrigin(const std::vector<Wrench>& points, int maxIterations)
+{
+    SeparationResult result;
+    if (points.empty())
+        return result;
+    for (const Wrench& w : points)
+        if (!w.allFinite())
+            return result;
+    // Gilbert: x moves towards the point of conv(points) nearest the origin. Whenever every
+    // point lies beyond the plane through the origin normal to x, -x separates.
+    std::size_t start = 0;
+    double scale = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+        scale = std::max(scale, points[i].squaredNorm());
+        if (points[i].squaredNorm() < points[start].squaredNorm())
+            start = i;
+    }
+    Wrench x = points[start];
+    // Below this |x|^2 the origin is inside or too close to the boundary to tell here.
+    const double tiny = 1e-18 * scale;
+    for (int it = 0; it < maxIterations; ++it)
+    {
+        ++result.iterations;
+        const double xx = x.squaredNorm();
+        if (!(xx > tiny))
+            return result;
+        std::size_t best = 0;
+        double lowest = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < points.size(); ++i)
+        {
+            const double s = x.dot(points[i]);
+            if (s < lowest)
+            {
+                lowest = s;
+                best = i;
+            }
+        }
+        // A margin above rounding (relative 1e-12; qhull's joggle is some 7e-12).
+        if (lowest > 1e-12 * std::sqrt(xx * scale))
+        {
+            const double norm = std::sqrt(xx);
+            result.separated = true;
+            result.direction = -x / norm;
+            result.margin = lowest / norm;
+            return result;
+        }
+        // The segment from x to the point least along x: its point nearest the origin.
+        const Wrench d = points[best] - x;
+        const double dd = d.squaredNorm();
+        if (!(dd > 0.0))
+            return result;
+        const double t = std::clamp(-x.dot(d) / dd, 0.0, 1.0);
+        if (t == 0.0)
+            return result; // x is the nearest point: the origin is on conv(points)'s boundary
+        x += t * d;
+    }
+    return result;
+}
+
 std::vector<GraspContact> surfaceContacts(const geometry::TriMesh& mesh, std::size_t maxFaces,
                                           std::uint64_t seed)
 {

@@ -163,6 +163,14 @@ GraspQualityResult WrenchSpaceMeasure::doEvaluate(const GraspQualityInput& input
     }
     else
     {
+        // Most candidate grasps are no force closure: a plane through the origin with every
+        // wrench on one side (separateOrigin) proves an epsilon of 0 without a hull, in some
+        // microseconds. Seven wrenches at least, as the hull needs, so that too few still say so.
+        if (wrenches.size() >= 7 && separateOrigin(wrenches).separated)
+        {
+            result.reason = "the origin is not inside the grasp wrench space (no force closure)";
+            return result;
+        }
         // From 12 wrenches (plus the axis extremes) up: 2-3 times faster than the whole hull of
         // a grasp's 30-60 wrenches, with the same epsilon.
         const EpsilonResult epsilon = wrenchSpaceEpsilon(wrenches, 12);

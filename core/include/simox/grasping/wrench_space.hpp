@@ -106,6 +106,23 @@ struct EpsilonResult
 SIMOX_CORE_EXPORT EpsilonResult wrenchSpaceEpsilon(const std::vector<Wrench>& points,
                                                    std::size_t startPoints = 48);
 
+/// A certificate that the origin lies outside conv(points), without a hull: a direction u with
+/// u.w < 0 for every point (then a facet of the hull has the origin outside it, so the epsilon
+/// is 0 and there is no force closure). Searched by Gilbert's minimum-norm iteration over the
+/// points (a 6-D GJK without simplices), at most `maxIterations` steps of one pass each. False
+/// means none was found: the origin may be inside, on the boundary, or outside but close to
+/// the hull; the caller then asks the hull.
+struct SeparationResult
+{
+    bool separated = false;
+    /// Unit direction with max_i u.w_i = -margin < 0 when separated.
+    Wrench direction = Wrench::Zero();
+    double margin = 0.0;
+    int iterations = 0;
+};
+SIMOX_CORE_EXPORT SeparationResult separateOrigin(const std::vector<Wrench>& points,
+                                                  int maxIterations = 64);
+
 /// The surface contacts of the object wrench space: the centroid and outward normal
 /// (outwardFaceNormals) of up to
 /// `maxFaces` distinct faces of `mesh` (all when it has fewer; otherwise chosen at random with
