@@ -98,10 +98,11 @@ simox_fuzz_harness(stl EXT .stl SEEDS ${data} ${test_data} ${shared})
 simox_fuzz_harness(obj EXT .obj SEEDS ${data} ${test_data} ${shared})
 simox_fuzz_harness(config_toml EXT .toml SEEDS ${data} ${test_data})
 
-# --- Readers still to get a harness when they land (issue 18): ---------------------------------
-# URDF, MJCF and the reachability/workspace files are being written in parallel; when their
-# readers are in core, add one line each here, e.g.
-#   simox_fuzz_harness(urdf EXT .urdf SEEDS ${shared}/urdf)
-#   simox_fuzz_harness(mjcf EXT .xml CONTAINS "<mujoco" SEEDS ${shared}/mjcf)
+simox_fuzz_harness(urdf EXT .urdf SEEDS ${data} ${test_data} ${shared}/urdf)
+simox_fuzz_harness(mjcf EXT .xml CONTAINS "<mujoco" SEEDS ${data} ${test_data} ${shared}/mjcf)
+
+# --- Readers still to get a harness (issue 18): ------------------------------------------------
+# The reachability/workspace files (core/src/workspace, landed at the end of this work): add
 #   simox_fuzz_harness(workspace SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/workspace)
-# with fuzz_NAME.cpp beside this file (see fuzz_support.hpp for what a harness checks).
+# with fuzz_workspace.cpp beside this file (see fuzz_support.hpp for what a harness checks), and
+# "workspace" to the module list of simox-fuzz-core above (it links BZip2).

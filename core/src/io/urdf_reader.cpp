@@ -392,9 +392,12 @@ private:
                 if (const Element* inertia = c.firstChild("inertia"))
                 {
                     auto get = [&](const char* n) { return parseNumbers(*inertia, requireAttribute(*inertia, n), 1)[0]; };
+                    // Each value read before the comma initializer: a throw inside one would end it
+                    // unfinished, which Eigen asserts on (found by fuzz_urdf).
+                    const double ixx = get("ixx"), ixy = get("ixy"), ixz = get("ixz");
+                    const double iyy = get("iyy"), iyz = get("iyz"), izz = get("izz");
                     Eigen::Matrix3d I;
-                    I << get("ixx"), get("ixy"), get("ixz"), get("ixy"), get("iyy"), get("iyz"), get("ixz"), get("iyz"),
-                        get("izz");
+                    I << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
                     // Given in the inertial frame; the model keeps it in the link frame's axes.
                     p.inertia = origin.linear() * I * origin.linear().transpose();
                     p.inertiaGiven = true;
