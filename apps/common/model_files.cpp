@@ -2,6 +2,7 @@
 
 #include <VirtualRobot/RuntimeEnvironment.h>
 #include <simox/core/exception.hpp>
+#include <simox/core/input_file.hpp>
 
 #include <simox/xml/xml_document.hpp>
 
@@ -13,6 +14,9 @@ namespace simox::tool
 ModelFileKind detectModelFileKind(const std::string& file)
 {
     std::string resolved = file;
+    // A folder, a FIFO or a device given by its path is refused as what it is (not searched for).
+    if (const std::string why = whyNotARegularFile(file); !why.empty() && std::filesystem::exists(file))
+        throw simox::Exception(file, 0, why);
     if (!VirtualRobot::RuntimeEnvironment::getDataFileAbsolute(resolved))
         throw simox::Exception(file, 0, "no such file (also searched the data paths)");
     const xml::Document document = xml::Document::parseFile(resolved);

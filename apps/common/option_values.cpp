@@ -1,18 +1,13 @@
 #include "option_values.hpp"
 
-#include <charconv>
-#include <cmath>
+#include "numeric_option.hpp"
 
 namespace simox::tool
 {
 
 double parseFiniteNumber(const std::string& option, const std::string& text)
 {
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-        throw UsageError(option + ": '" + text + "' is not a finite number");
-    return value;
+    return parseNumberOption(option, text);
 }
 
 std::pair<std::string, double> parseJointAssignment(const std::string& text)
@@ -25,12 +20,7 @@ std::pair<std::string, double> parseJointAssignment(const std::string& text)
 
 int parsePixelSize(const std::string& option, const std::string& text, int minimum, int maximum)
 {
-    int value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value < minimum || value > maximum)
-        throw UsageError(option + ": '" + text + "' is not a size in pixels (" + std::to_string(minimum) + ".." +
-                         std::to_string(maximum) + ")");
-    return value;
+    return parseIntegerOption<int>(option, text, minimum, maximum);
 }
 
 VirtualRobot::SceneObject::VisualizationType parseVisualizationMode(const std::string& text)

@@ -12,13 +12,13 @@
 namespace simox::tool
 {
 
-/// A finite number given to `option`; UsageError "OPTION: 'TEXT' is not a finite number".
+/// A finite number given to `option` (parseNumberOption without bounds, numeric_option.hpp).
 double parseFiniteNumber(const std::string& option, const std::string& text);
 
 /// NODE=VALUE of --set (VALUE in radians or millimetres).
 std::pair<std::string, double> parseJointAssignment(const std::string& text);
 
-/// A picture size in pixels for `option`, within [minimum, maximum].
+/// A picture size in pixels for `option`, an integer within [minimum, maximum].
 int parsePixelSize(const std::string& option, const std::string& text, int minimum = 1, int maximum = 16384);
 
 /// --mode: full, collision, or colldata / collisiondata (collision meshes as wireframe).

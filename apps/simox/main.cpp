@@ -61,6 +61,7 @@ int main(int argc, char** argv)
             continue;
         try
         {
+            simox::tool::prepareToolConfig(argc - 1, argv + 1);
             return command.run(argc - 1, argv + 1);
         }
         catch (const simox::tool::UsageError& e)

@@ -39,3 +39,18 @@ if(TARGET simox)
   add_dependencies(test_grasp_command simox)
   target_compile_definitions(test_grasp_command PRIVATE SIMOX_TOOL="$<TARGET_FILE:simox>")
 endif()
+# The bad-input table (issue 18): every class of crash and of silently wrong result found, and the
+# cases already handled well: exit status, FILE:LINE, nothing written.
+if(TARGET simox)
+  simox_add_test(test_bad_input SOURCES test_bad_input.cpp LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(test_bad_input simox)
+  target_compile_definitions(test_bad_input PRIVATE SIMOX_TOOL="$<TARGET_FILE:simox>"
+    SIMOX_TEST_PLUGIN_DIR="${SIMOX_BUILD_PLUGIN_DIR}")
+  foreach(plugin coin assimp)
+    if(TARGET simox-mesh-loader-${plugin})
+      add_dependencies(test_bad_input simox-mesh-loader-${plugin})
+      string(TOUPPER ${plugin} upper)
+      target_compile_definitions(test_bad_input PRIVATE SIMOX_TEST_HAVE_${upper}=1)
+    endif()
+  endforeach()
+endif()

@@ -154,7 +154,7 @@ TEST(SimoxFk, UnknownNodeAndBadValueAreUsageErrors)
     EXPECT_NE(run.err.find("no node 'Nope'"), std::string::npos) << run.err;
     run = simox("fk " + demoArm() + " --set Joint1=abc");
     EXPECT_EQ(run.status, 2);
-    EXPECT_NE(run.err.find("not a finite number"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("expected a number, got"), std::string::npos) << run.err;
 }
 
 TEST(SimoxModelCommands, FileErrorsReadFileLineMessage)

@@ -127,7 +127,7 @@ TEST(SimoxPlan, BadInputExitsTwoWithTheReason)
         {base + "--goal nowhere", "has no configuration 'nowhere'"},
         {base + "--goal-q 1,2", "has 7 joints, got 2 values"},
         {base + "--goal-q 9,0,0,0,0,0,0", "out of the joint limits"},
-        {base + "--goal-q " + kGoal + " --time-limit 0", "--time-limit must be > 0"},
+        {base + "--goal-q " + kGoal + " --time-limit 0", "--time-limit: expected a number > 0, got 0"},
         {base + "--goal-q " + kGoal + " --planner teleport", "teleport"},
         {base + "--goal-q " + kGoal + " --param step_size=far", "step_size"},
         {base + "--grasp Cup:Nope", "has no grasp 'Nope'"},

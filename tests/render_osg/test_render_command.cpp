@@ -66,7 +66,7 @@ TEST(SimoxRender, BadSetValueFailsWithAMessageAndWritesNothing)
     const simox::test::ToolRun bad = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") +
                                        " --set Joint2=abc -o " + png.string());
     EXPECT_NE(bad.status, 0);
-    EXPECT_NE(bad.err.find("'abc' is not a finite number"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("expected a number, got abc"), std::string::npos) << bad.err;
     const simox::test::ToolRun unknown = runTool(dir, "render " + projectFile("robots/demo_arm/demo_arm.xml") +
                                            " --set NoSuchJoint=1 -o " + png.string());
     EXPECT_NE(unknown.status, 0);

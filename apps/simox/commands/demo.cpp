@@ -4,6 +4,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "model_files.hpp"
+#include "numeric_option.hpp"
 #include "option_values.hpp"
 #include "scene_planning.hpp"
 
@@ -476,15 +477,8 @@ int runDemo(int argc, char** argv)
                 throw UsageError("demo: " + a + " needs " + what);
             return options.rest[++i];
         };
-        auto count = [&](const char* what, double lo, double hi)
-        {
-            const double v = parseFiniteNumber(a, value(what));
-            if (v < lo || v > hi || v != std::floor(v))
-                throw UsageError("demo: " + a + " expects a whole number in [" +
-                                 std::to_string(static_cast<long long>(lo)) + ", " +
-                                 std::to_string(static_cast<long long>(hi)) + "]");
-            return v;
-        };
+        auto count = [&](const char* what, std::int64_t lo, std::int64_t hi)
+        { return parseIntegerOptionIn(a, value(what), lo, hi); };
         if (a == "--scene")
             sceneFile = value("a scene file");
         else if (a == "--rns")
@@ -494,7 +488,7 @@ int runDemo(int argc, char** argv)
         else if (a == "--object")
             settings.object = value("a manipulation object");
         else if (a == "--seed")
-            settings.seed = static_cast<std::uint64_t>(count("a seed", 0, 1e15));
+            settings.seed = static_cast<std::uint64_t>(parseIntegerOption<std::int64_t>(a, value("a seed"), 0));
         else if (a == "--grasps")
         {
             settings.grasps = static_cast<int>(count("a count", 1, 1000));
@@ -502,9 +496,7 @@ int runDemo(int argc, char** argv)
         }
         else if (a == "--time-limit")
         {
-            settings.timeLimit = parseFiniteNumber(a, value("seconds"));
-            if (!(settings.timeLimit > 0))
-                throw UsageError("demo: --time-limit must be > 0 s");
+            settings.timeLimit = parseNumberOption(a, value("seconds"), NumberRange::positive());
         }
         else if (a == "--out")
             settings.out = value("a folder");

@@ -4,6 +4,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "model_files.hpp"
+#include "numeric_option.hpp"
 
 #include <VirtualRobot/CollisionDetection/CollisionChecker.h>
 #include <VirtualRobot/CollisionDetection/CollisionModel.h>
@@ -77,27 +78,12 @@ struct Options
 
 double parseNumber(const std::string& text, const std::string& what)
 {
-    std::size_t used = 0;
-    double value = 0.0;
-    try
-    {
-        value = std::stod(text, &used);
-    }
-    catch (const std::exception&)
-    {
-        used = 0;
-    }
-    if (used != text.size() || !std::isfinite(value))
-        throw UsageError("grasp: expected a number for " + what + ", got '" + text + "'");
-    return value;
+    return parseNumberOption(what, text, NumberRange::nonNegative());
 }
 
 std::uint64_t parseCount(const std::string& text, const std::string& what)
 {
-    const double value = parseNumber(text, what);
-    if (value < 0 || value != std::floor(value) || value > 1e15)
-        throw UsageError("grasp: expected a whole number >= 0 for " + what + ", got '" + text + "'");
-    return static_cast<std::uint64_t>(value);
+    return static_cast<std::uint64_t>(parseIntegerOption<std::int64_t>(what, text, 0));
 }
 
 Options parse(std::vector<std::string> rest)
@@ -139,7 +125,7 @@ Options parse(std::vector<std::string> rest)
         else if (a == "--seed")
             o.seed = parseCount(value("a number"), "--seed");
         else if (a == "--threads")
-            o.threads = static_cast<unsigned>(parseCount(value("a number"), "--threads"));
+            o.threads = parseIntegerOption<unsigned>("--threads", value("a number"), 0);
         else if (a == "--set")
         {
             o.setName = value("a grasp set name");

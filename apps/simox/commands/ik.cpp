@@ -2,6 +2,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "model_files.hpp"
+#include "numeric_option.hpp"
 #include "option_values.hpp"
 
 #include <VirtualRobot/Robot.h>
@@ -69,13 +70,13 @@ int runIk(int argc, char** argv)
         else if (a == "--solver")
             solverName = value(i, a);
         else if (a == "--seed")
-            seed = static_cast<long>(parseFiniteNumber(a, value(i, a)));
+            seed = parseIntegerOption<long>(a, value(i, a));
         else if (a == "--restarts")
-            restarts = static_cast<int>(parseFiniteNumber(a, value(i, a)));
+            restarts = parseIntegerOption<int>(a, value(i, a), 0);
         else if (a == "--pos-tol")
-            posTol = parseFiniteNumber(a, value(i, a));
+            posTol = parseNumberOption(a, value(i, a), NumberRange::positive());
         else if (a == "--rot-tol")
-            rotTol = parseFiniteNumber(a, value(i, a));
+            rotTol = parseNumberOption(a, value(i, a), NumberRange::positive());
         else if (a == "--target")
         {
             for (int k = 0; k < 7; ++k)

@@ -202,6 +202,7 @@ int runInfo(int argc, char** argv)
         return 0;
     }
     takeDataPaths(options.rest);
+    rejectUnknownOptions(options.rest, "info");
     if (options.rest.size() != 1)
         throw UsageError(options.rest.empty() ? "info: which file? (simox info FILE)"
                                               : "info: unexpected argument '" + options.rest[1] + "'");

@@ -42,6 +42,7 @@ int runMesh(int argc, char** argv)
         std::cout << kHelp;
         return 0;
     }
+    rejectUnknownOptions(options.rest, "mesh");
     if (options.rest.size() != 1)
         throw UsageError("mesh: expected one FILE, got " + std::to_string(options.rest.size()) +
                          " arguments (simox mesh --help)");

@@ -3,6 +3,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "model_files.hpp"
+#include "numeric_option.hpp"
 #include "option_values.hpp"
 #include "scene_planning.hpp"
 
@@ -34,7 +35,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -91,19 +94,16 @@ plugin::OptionValue parseParamValue(const std::string& text)
         return true;
     if (text == "false")
         return false;
-    try
-    {
-        std::size_t used = 0;
-        const long long integer = std::stoll(text, &used);
-        if (used == text.size())
-            return static_cast<std::int64_t>(integer);
-        const double number = std::stod(text, &used);
-        if (used == text.size())
-            return number;
-    }
-    catch (const std::exception&)
-    {
-    }
+    // The whole text as an integer, else as a finite number (C locale, no hex floats), else a
+    // string: the plugin's declared parameter then checks the type and range.
+    const char* end = text.data() + text.size();
+    std::int64_t integer = 0;
+    if (const auto r = std::from_chars(text.data(), end, integer); r.ec == std::errc() && r.ptr == end)
+        return integer;
+    double number = 0.0;
+    if (const auto r = std::from_chars(text.data(), end, number);
+        r.ec == std::errc() && r.ptr == end && std::isfinite(number))
+        return number;
     return text;
 }
 
@@ -214,30 +214,20 @@ int runPlan(int argc, char** argv)
         }
         else if (a == "--seed")
         {
-            const double number = parseFiniteNumber("--seed", value("a number"));
-            if (number < 0 || number != static_cast<double>(static_cast<long long>(number)))
-                throw UsageError("plan: --seed expects a whole number >= 0");
-            seed = static_cast<long long>(number);
+            seed = parseIntegerOption<long long>("--seed", value("a number"), 0);
             seedGiven = true;
         }
         else if (a == "--time-limit")
         {
-            timeLimit = parseFiniteNumber("--time-limit", value("seconds"));
-            if (!(timeLimit > 0.0))
-                throw UsageError("plan: --time-limit must be > 0 s, got " + std::to_string(timeLimit));
+            timeLimit = parseNumberOption("--time-limit", value("seconds"), NumberRange::positive());
         }
         else if (a == "--resolution")
         {
-            resolution = parseFiniteNumber("--resolution", value("a step"));
-            if (!(resolution > 0.0))
-                throw UsageError("plan: --resolution must be > 0");
+            resolution = parseNumberOption("--resolution", value("a step"), NumberRange::positive());
         }
         else if (a == "--shortcut")
         {
-            const double number = parseFiniteNumber("--shortcut", value("a count"));
-            if (number < 0 || number > 1e6 || number != static_cast<double>(static_cast<int>(number)))
-                throw UsageError("plan: --shortcut expects a whole number in [0, 1000000]");
-            shortcutAttempts = static_cast<int>(number);
+            shortcutAttempts = parseIntegerOption<int>("--shortcut", value("a count"), 0, 1000000);
         }
         else if (a == "--no-self-collision")
             selfCollision = false;

@@ -3,6 +3,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "model_files.hpp"
+#include "numeric_option.hpp"
 #include "option_values.hpp"
 
 #include <VirtualRobot/ManipulationObject.h>
@@ -60,14 +61,10 @@ default 3) in their preshapes; --contacts: the hand closed at each of them on th
 contacts as red spheres and their friction cones (half-angle atan MU, default 0.35) in orange.
 )";
 
-/// --ghosts: a count in [0, 100].
-std::size_t parseGhostCount(const std::string& text)
+/// --ghosts, --hands: a count in [0, 100].
+std::size_t parseGhostCount(const std::string& option, const std::string& text)
 {
-    std::size_t value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value > 100)
-        throw UsageError("render: --ghosts: '" + text + "' is not a count of ghosts (0..100)");
-    return value;
+    return parseIntegerOption<std::size_t>(option, text, 0, 100);
 }
 
 /// The trajectory's TCP trace and ghosts (or its robot at the first point), plus the rest of the
@@ -254,7 +251,7 @@ int runRender(int argc, char** argv)
         else if (a == "--trajectory")
             trajectoryName = value("a trajectory name");
         else if (a == "--ghosts")
-            ghosts = parseGhostCount(value("a count"));
+            ghosts = parseGhostCount(a, value("a count"));
         else if (a == "--tcp")
             tcpName = value("a node name");
         else if (a == "--grasps")
@@ -262,14 +259,12 @@ int runRender(int argc, char** argv)
         else if (a == "--eef")
             eefText = value("ROBOT.xml:EEF");
         else if (a == "--hands")
-            hands = parseGhostCount(value("a count"));
+            hands = parseGhostCount(a, value("a count"));
         else if (a == "--contacts")
             withContacts = true;
         else if (a == "--mu")
         {
-            mu = parseFiniteNumber(a, value("a friction coefficient"));
-            if (mu < 0.0)
-                throw UsageError("render: --mu must be >= 0");
+            mu = parseNumberOption(a, value("a friction coefficient"), NumberRange::nonNegative());
         }
         else if (a == "-o" || a == "--output")
             output = value("a file name");

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <simox/plugin/config.hpp>
 #include <simox/plugin/plugin_registry.hpp>
 #include <sstream>
@@ -269,10 +270,28 @@ void Config::validate(const PluginRegistry& registry) const
     }
 }
 
+namespace
+{
+std::mutex processConfigMutex;
+std::filesystem::path processConfig;
+} // namespace
+
+void ConfigSearch::setProcessConfigFile(const std::filesystem::path& file)
+{
+    std::lock_guard lock(processConfigMutex);
+    processConfig = file;
+}
+
+std::filesystem::path ConfigSearch::processConfigFile()
+{
+    std::lock_guard lock(processConfigMutex);
+    return processConfig;
+}
+
 ConfigSearch ConfigSearch::fromEnvironment(const std::filesystem::path& commandLineFile)
 {
     ConfigSearch search;
-    search.commandLineFile = commandLineFile;
+    search.commandLineFile = commandLineFile.empty() ? processConfigFile() : commandLineFile;
     if (const char* file = std::getenv("SIMOX_CONFIG"); file != nullptr && file[0] != '\0')
         search.environmentFile = file;
     std::error_code error;

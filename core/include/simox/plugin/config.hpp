@@ -49,9 +49,16 @@ struct SIMOX_CORE_EXPORT ConfigSearch
     std::filesystem::path workingDirectory; ///< looks for ./simox.toml
     std::filesystem::path userConfigHome;   ///< looks for <dir>/simox/simox.toml
 
-    /// From the process: the given --config file, SIMOX_CONFIG, the current directory and
-    /// $XDG_CONFIG_HOME (or ~/.config).
+    /// From the process: the given --config file (else the process's, setProcessConfigFile),
+    /// SIMOX_CONFIG, the current directory and $XDG_CONFIG_HOME (or ~/.config).
     static ConfigSearch fromEnvironment(const std::filesystem::path& commandLineFile = {});
+
+    /// The --config FILE of this process's command line: fromEnvironment() reads it when it is
+    /// given no file, so library code that loads the configuration by itself (the facade's
+    /// default mesh loaders and its strict mode) reads the same files as the command that the
+    /// user gave --config. Empty: none. Set it once, before other threads load configurations.
+    static void setProcessConfigFile(const std::filesystem::path& file);
+    static std::filesystem::path processConfigFile();
 };
 
 /// The effective configuration: which backend serves each kind, per-backend options and extra
