@@ -317,7 +317,8 @@ simox::Pose parseTransformChild(const Element& c, const simox::WarningSink& warn
     else if (c.is("matrix4x4"))
     {
         const Eigen::Matrix4d m = parseRows<4>(c);
-        if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-9)
+        // The same 1e-3 as checkRotation: Simox writes six digits (plate.xml's 0.999999).
+        if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-3)
             fail(c, "<" + c.name() + ">: the last row is (" + formatNumber(m(3, 0)) + " " + formatNumber(m(3, 1)) +
                         " " + formatNumber(m(3, 2)) + " " + formatNumber(m(3, 3)) +
                         "), expected (0 0 0 1) for a pose (a projective matrix is no pose)");
