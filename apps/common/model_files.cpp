@@ -22,7 +22,7 @@ ModelFileKind detectModelFileKind(const std::string& file)
     const xml::Document document = xml::Document::parseFile(resolved);
     for (const auto& e : document.documentNode().children())
     {
-        if (e->is("robot") || e->is("model"))
+        if (e->is("robot") || e->is("model") || e->name() == "mujoco") // Simox XML, URDF, MJCF
             return ModelFileKind::Robot;
         if (e->name() == "ManipulationObject")
             return ModelFileKind::ManipulationObject;
@@ -33,9 +33,23 @@ ModelFileKind detectModelFileKind(const std::string& file)
     }
     throw simox::Exception(
         resolved, document.root().line(),
-        "not a Simox file: expected a <Robot>, <ManipulationObject>, <Obstacle> or <Scene> element, got <" +
+        "not a Simox, URDF or MJCF file: expected a <Robot>, <robot>, <mujoco>, <ManipulationObject>, <Obstacle> or <Scene> element, got <" +
             document.root().name() + ">");
 }
+
+namespace
+{
+// --package NAME=DIR: package://NAME/... in URDF files resolves below DIR.
+void takePackage(const std::string& text)
+{
+    const std::size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+        throw UsageError("--package: expected NAME=DIR, got '" + text + "'");
+    const std::string dir = text.substr(eq + 1);
+    if (!VirtualRobot::RuntimeEnvironment::addPackagePath(text.substr(0, eq), dir))
+        throw UsageError("--package: '" + dir + "' is not a folder");
+}
+} // namespace
 
 void takeDataPaths(std::vector<std::string>& rest)
 {
@@ -51,6 +65,13 @@ void takeDataPaths(std::vector<std::string>& rest)
         }
         else if (rest[i].rfind("--data-path=", 0) == 0)
             dir = rest[i].substr(12);
+        else if (rest[i] == "--package" || rest[i].rfind("--package=", 0) == 0)
+        {
+            if (rest[i] == "--package" && i + 1 >= rest.size())
+                throw UsageError("--package needs NAME=DIR");
+            takePackage(rest[i] == "--package" ? rest[++i] : rest[i].substr(10));
+            continue;
+        }
         else
         {
             kept.push_back(rest[i]);

@@ -22,7 +22,8 @@ enum class ModelFileKind
 ModelFileKind detectModelFileKind(const std::string& file);
 
 /// Removes every `--data-path DIR` (or --data-path=DIR) from `rest` and adds DIR to the
-/// RuntimeEnvironment's data paths (a missing folder is a UsageError).
+/// RuntimeEnvironment's data paths, and every `--package NAME=DIR` to its package paths (a
+/// missing folder is a UsageError).
 void takeDataPaths(std::vector<std::string>& rest);
 
 } // namespace simox::tool

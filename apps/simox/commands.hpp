@@ -25,5 +25,6 @@ int runRender(int argc, char** argv);
 int runCollide(int argc, char** argv);
 int runPlan(int argc, char** argv);
 int runGrasp(int argc, char** argv);
+int runConvert(int argc, char** argv);
 
 } // namespace simox::tool

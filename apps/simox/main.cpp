@@ -28,6 +28,7 @@ const Command kCommands[] = {
      simox::tool::runCollide},
     {"plan", "collision-free motion of a robot in a scene (planner plugins), shortcut, written",
      simox::tool::runPlan},
+    {"convert", "a robot (Simox XML, URDF, MJCF) written as Simox XML or URDF", simox::tool::runConvert},
     {"grasp", "grasps of a hand on an object: plan them into the object's file, or evaluate them",
      simox::tool::runGrasp},
 };

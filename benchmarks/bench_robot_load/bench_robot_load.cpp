@@ -1,5 +1,6 @@
 // Robot load time: RobotIO::loadRobotModel in each load mode, median of N runs, for the given
-// robot files (default: ArmarIII from ../shared and the Panda benchmark robot).
+// robot files (default: ArmarIII from ../shared, the Panda benchmark robot, and the shared URDF
+// and MJCF robots).
 // Usage: bench_robot_load [--runs N] [--json] [FILE ...]
 // Meshes load through the built-in loaders plus the mesh-loader plugins found (SIMOX_PLUGIN_PATH,
 // the build tree's plugin folder); the table says how many triangles were loaded, so a run
@@ -79,8 +80,17 @@ int main(int argc, char** argv)
             files.emplace_back(argv[i]);
     }
     if (files.empty())
-        files = {std::string(SIMOX_SHARED_DIR) + "/data/simox/robots/ArmarIII/ArmarIII.xml",
-                 std::string(SIMOX_SHARED_DIR) + "/bench/robots/panda.xml"};
+    {
+        const std::string shared = SIMOX_SHARED_DIR;
+        files = {shared + "/data/simox/robots/ArmarIII/ArmarIII.xml", shared + "/bench/robots/panda.xml",
+                 // URDF (issue 16): the readers pick the format by content.
+                 shared + "/data/urdf/panda/robots/panda_description/urdf/panda.urdf",
+                 shared + "/data/urdf/ur5/robots/ur_description/urdf/ur5_robot.urdf",
+                 shared + "/data/urdf/allegro_hand/robots/allegro_hand_description/urdf/allegro_right_hand.urdf",
+                 shared + "/data/urdf/pr2/robots/pr2_description/urdf/pr2.urdf",
+                 // MJCF
+                 shared + "/data/mjcf/wonik_allegro/wonik_allegro/right_hand.xml"};
+    }
 
     std::vector<Row> rows;
     for (const std::string& f : files)

@@ -23,6 +23,7 @@ struct State
     std::vector<std::string> dataPaths;
     std::vector<std::pair<std::string, std::string>> keys; // key, description
     std::map<std::string, std::string> values;
+    std::vector<std::pair<std::string, std::string>> packages; // name, folder
 };
 
 State& state()
@@ -231,6 +232,25 @@ void RuntimeEnvironment::cleanup()
     s.dataPaths.clear();
     s.keys.clear();
     s.values.clear();
+    s.packages.clear();
+}
+
+bool RuntimeEnvironment::addPackagePath(const std::string& name, const std::string& folder)
+{
+    std::error_code ec;
+    if (name.empty() || !fs::is_directory(folder, ec))
+        return false;
+    State& s = state();
+    std::lock_guard<std::mutex> lock(s.mutex);
+    s.packages.emplace_back(name, normalised(folder));
+    return true;
+}
+
+std::vector<std::pair<std::string, std::string>> RuntimeEnvironment::getPackagePaths()
+{
+    State& s = state();
+    std::lock_guard<std::mutex> lock(s.mutex);
+    return s.packages;
 }
 
 } // namespace VirtualRobot

@@ -4,3 +4,13 @@ simox_add_test(test_io_formats ENGINE_ONLY SOURCES test_urdf_reader.cpp test_mjc
 if(TARGET simox-mesh-loader-assimp)
   add_dependencies(test_io_formats simox-mesh-loader-assimp)
 endif()
+# `simox convert` and the model commands on URDF/MJCF files.
+if(TARGET simox)
+  find_package(nlohmann_json 3 REQUIRED)
+  simox_add_test(test_convert_command SOURCES test_convert_command.cpp LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(test_convert_command simox)
+  if(TARGET simox-mesh-loader-assimp)
+    add_dependencies(test_convert_command simox-mesh-loader-assimp)
+  endif()
+  target_compile_definitions(test_convert_command PRIVATE SIMOX_TOOL="$<TARGET_FILE:simox>")
+endif()

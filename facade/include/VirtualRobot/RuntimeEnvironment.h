@@ -3,6 +3,7 @@
 #include <map>
 #include <VirtualRobot/export.h>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace VirtualRobot
@@ -38,6 +39,11 @@ class SIMOX_FACADE_EXPORT RuntimeEnvironment
     /// must be a regular file), else each data path joined with the name without its leading
     /// '/'. Returns false, leaving `fileName` unchanged, when no file exists.
     static bool getDataFileAbsolute(std::string& fileName);
+
+    /// `package://NAME/...` in URDF files resolves below `folder` (`simox --package NAME=DIR`);
+    /// tried before ROS_PACKAGE_PATH. False (nothing added) when the folder does not exist.
+    static bool addPackagePath(const std::string& name, const std::string& folder);
+    static std::vector<std::pair<std::string, std::string>> getPackagePaths();
 
     static void print();
     /// Forgets paths, keys and values; the next use initialises from the environment again.

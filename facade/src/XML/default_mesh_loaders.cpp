@@ -8,6 +8,8 @@
 #include <VirtualRobot/RuntimeEnvironment.h>
 #include <VirtualRobot/VirtualRobotException.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <iostream>
 
 namespace VirtualRobot::xmlio
@@ -74,6 +76,20 @@ simox::io::LoadOptions engineLoadOptions(bool strict, const simox::WarningSink& 
     options.strict = strict;
     options.warnings = warnings ? warnings : simox::stderrWarningSink();
     options.meshLoaders = meshLoaders ? meshLoaders : loadsMeshes ? &defaultMeshLoaders() : nullptr;
+    for (const auto& [name, folder] : RuntimeEnvironment::getPackagePaths())
+        options.packages.emplace_back(name, folder);
+    // ROS_PACKAGE_PATH: folders holding packages, separated by ':'.
+    if (const char* ros = std::getenv("ROS_PACKAGE_PATH"))
+    {
+        std::string list = ros;
+        for (std::size_t start = 0; start <= list.size();)
+        {
+            const std::size_t end = std::min(list.find(':', start), list.size());
+            if (end > start)
+                options.packageSearchPaths.emplace_back(list.substr(start, end - start));
+            start = end + 1;
+        }
+    }
     return options;
 }
 
