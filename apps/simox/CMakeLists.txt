@@ -14,3 +14,14 @@ set_target_properties(simox PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL
 simox_project_target(simox)
 install(TARGETS simox RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${SIMOX_PROJECT_DATA_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/simox)
+
+# MPI (optional): `mpirun -n K simox reach build ...` splits the sample blocks over the ranks and
+# reduces the maps onto rank 0. Without MPI the tool builds and runs on one process.
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  target_link_libraries(simox PRIVATE MPI::MPI_C)
+  target_compile_definitions(simox PRIVATE SIMOX_HAVE_MPI=1)
+  message(STATUS "simox reach: MPI found (${MPI_C_LIBRARY_VERSION_STRING}), mpirun support on")
+else()
+  message(STATUS "simox reach: MPI not found, mpirun support off")
+endif()

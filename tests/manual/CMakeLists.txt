@@ -13,3 +13,5 @@ simox_add_test(test_manual_planning SOURCES test_manual_planning.cpp LIBS nlohma
 if(TARGET simox-mesh-loader-coin)
   add_dependencies(test_manual_planning simox-mesh-loader-coin)
 endif()
+# Chapter 3.2.6 (workspace analysis): reachability and manipulability maps, base placement.
+simox_add_test(test_manual_workspace SOURCES test_manual_workspace.cpp LIBS nlohmann_json::nlohmann_json)

@@ -1,2 +1,14 @@
 # The workspace engine (simox/workspace): maps, fills, queries, base placement, files.
 simox_add_test(test_workspace ENGINE_ONLY SOURCES test_workspace.cpp test_workspace_file.cpp)
+
+# `simox reach` as a user runs it; with MPI, `mpirun -n 2 simox reach build` against one process.
+find_package(nlohmann_json 3 QUIET)
+if(TARGET simox AND nlohmann_json_FOUND)
+  simox_add_test(test_reach_command ENGINE_ONLY SOURCES test_reach_command.cpp LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(test_reach_command simox)
+  target_compile_definitions(test_reach_command PRIVATE SIMOX_TOOL="$<TARGET_FILE:simox>")
+  find_package(MPI COMPONENTS C QUIET)
+  if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+    target_compile_definitions(test_reach_command PRIVATE SIMOX_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
+endif()

@@ -1,0 +1,16 @@
+# bench_workspace: reachability-map fill rate (1/2 threads, with/without self-collision, 1/2 MPI
+# ranks through `mpirun simox reach build`) and the isReachable query time.
+find_package(nlohmann_json 3 QUIET)
+if(NOT nlohmann_json_FOUND)
+  message(STATUS "bench_workspace: skipped, needs nlohmann_json")
+  return()
+endif()
+add_executable(bench_workspace bench_workspace.cpp)
+target_link_libraries(bench_workspace PRIVATE Simox::core nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_workspace PRIVATE SIMOX_SHARED_DIR="${SIMOX_SHARED_DIR}")
+find_package(MPI COMPONENTS C QUIET)
+if(TARGET simox AND MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  add_dependencies(bench_workspace simox)
+  target_compile_definitions(bench_workspace PRIVATE SIMOX_MPIEXEC="${MPIEXEC_EXECUTABLE}" SIMOX_TOOL="$<TARGET_FILE:simox>")
+endif()
+simox_project_target(bench_workspace)
