@@ -25,6 +25,7 @@ int runRender(int argc, char** argv);
 int runCollide(int argc, char** argv);
 int runPlan(int argc, char** argv);
 int runGrasp(int argc, char** argv);
+int runSimulate(int argc, char** argv);
 int runReach(int argc, char** argv);
 int runConvert(int argc, char** argv);
 

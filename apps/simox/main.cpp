@@ -31,6 +31,8 @@ const Command kCommands[] = {
     {"convert", "a robot (Simox XML, URDF, MJCF) written as Simox XML or URDF", simox::tool::runConvert},
     {"grasp", "grasps of a hand on an object: plan them into the object's file, or evaluate them",
      simox::tool::runGrasp},
+    {"simulate", "a scene on a physics engine (bullet, ode): joint motors, trajectory, final state",
+     simox::tool::runSimulate},
     {"reach", "reachability/manipulability maps: build (all cores, mpirun), query a pose, info",
      simox::tool::runReach},
 };
