@@ -239,7 +239,9 @@ void GraspPlanningPanel::makeSession()
     }
     {
         const QSignalBlocker blocker(preshapes_);
-        const QString previous = preshapes_->currentText();
+        // Keep the user's choice only if there was one: a list that held only "(open fully)"
+        // (no hand yet) gives way to the hand's first preshape.
+        const QString previous = preshapes_->count() > 1 ? preshapes_->currentText() : QString();
         preshapes_->clear();
         preshapes_->addItem("(open fully)", QString());
         if (session_)

@@ -142,7 +142,7 @@ TEST(SimoxGrasp, BadInputExitsTwoAndLeavesTheObjectAlone)
         {"grasp plan " + cube + " --eef " + hand() + " --quality epsilon -o " + out,
          "expected a grasp-quality measure among"},
         {"grasp plan " + cube + " --eef " + hand() + " --timeout nan -o " + out,
-         "expected a number for --timeout, got 'nan'"},
+         "--timeout: expected a number >= 0, got nan (not a finite number)"},
         {"grasp plan " + cube + " --eef demo_hand.xml -o " + out, "expected --eef ROBOT.xml:EEF"},
         {"grasp plan " + nothing + " --eef " + hand() + " -o " + out, "has no collision model"},
         {"grasp plan " + cube + " --eef " + hand() + " --count 1 -o /nonexistent/dir/out.xml", "out.xml"},
