@@ -6,7 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace
 {
@@ -69,6 +71,31 @@ TEST_P(SimulateCommand, DemoSceneHoldsTheObjectsOnTheTable)
     ASSERT_EQ(pose.size(), 16u);
     EXPECT_NEAR(pose[11].get<double>(), 780.0, 2.0);
     EXPECT_NEAR(out["joints"]["Joint4"]["value"].get<double>(), M_PI / 2, 1e-3);
+}
+
+TEST_P(SimulateCommand, FramesArePicturesAtTheAskedRate)
+{
+    // 0.2 s at 10 frames per second: the frames at 0, 0.1 and 0.2 s, each a PNG of the view.
+    simox::test::TempDir dir;
+    const std::filesystem::path frames = dir.path / "frames";
+    const simox::test::ToolRun run = simox::test::runCommand(
+        tool() + " simulate " + simox::test::demoScenePath().string() + " --backend " + GetParam() +
+            " --seconds 0.2 --frames " + frames.string() + " --fps 10",
+        dir.path);
+    if (run.status != 0 && run.err.find("no offscreen OpenGL context") != std::string::npos)
+        GTEST_SKIP() << run.err;
+    ASSERT_EQ(run.status, 0) << run.err;
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(frames))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    ASSERT_EQ(names, (std::vector<std::string>{"frame_00000.png", "frame_00001.png", "frame_00002.png"}));
+    for (const std::string& name : names)
+    {
+        const std::string png = simox::test::readWholeFile(frames / name);
+        ASSERT_GT(png.size(), 1000u) << name;
+        EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << name;
+    }
 }
 
 TEST_P(SimulateCommand, BadInputExitsWithStatus2AndWritesNothing)
