@@ -5,6 +5,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "model_files.hpp"
+#include "numeric_option.hpp"
 
 #include <VirtualRobot/CollisionDetection/CollisionChecker.h>
 #include <VirtualRobot/CollisionDetection/SceneCollisionWorld.h>
@@ -25,7 +26,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -64,27 +64,15 @@ Bad input (unknown set or node, a set that is not a chain, a base inside the set
 inverted bounds, a grid beyond the memory, a corrupted file) exits with status 2 and writes nothing.
 )";
 
+// The command line's one numeric-option rule (apps/common/numeric_option.hpp), with reach's ranges.
 double number(const std::string& option, const std::string& text, bool positive)
 {
-    double v = 0;
-    const char* end = text.data() + text.size();
-    const auto r = std::from_chars(text.data(), end, v);
-    if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v))
-        throw UsageError(option + ": expected a number" + (positive ? " > 0" : "") + ", got " + text);
-    if (positive && !(v > 0))
-        throw UsageError(option + ": expected a number > 0, got " + text);
-    return v;
+    return parseNumberOption(option, text, positive ? NumberRange::positive() : NumberRange::any());
 }
 
 std::uint64_t integer(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max)
 {
-    std::uint64_t v = 0;
-    const char* end = text.data() + text.size();
-    const auto r = std::from_chars(text.data(), end, v);
-    if (r.ec != std::errc() || r.ptr != end || v < min || v > max)
-        throw UsageError(option + ": expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
-                         "], got " + text);
-    return v;
+    return parseIntegerOption<std::uint64_t>(option, text, min, max);
 }
 
 struct Args
