@@ -170,17 +170,22 @@ void WorkspaceRepresentation::addCurrentTCPPose()
     addPose(toMatrix4f(robot_->data().globalPose(chain_->tcp)));
 }
 
-void WorkspaceRepresentation::addPose(const Eigen::Matrix4f& globalPose)
+bool WorkspaceRepresentation::recordPose(const Eigen::Matrix4f& globalPose, ws::Voxel& v)
 {
-    requireInitialized("addPose");
     const ws::Vector6f x = ws::poseToVector(toBase(globalPose), map_->spec().orientation);
     ws::FillResult r;
     r.posesAdded = 1;
     r.any = true;
     r.achievedMin = r.achievedMax = x;
     ws::recordFill(*map_, r);
+    return map_->spec().voxelOf(x, v);
+}
+
+void WorkspaceRepresentation::addPose(const Eigen::Matrix4f& globalPose)
+{
+    requireInitialized("addPose");
     ws::Voxel v;
-    if (map_->spec().voxelOf(x, v))
+    if (recordPose(globalPose, v))
         map_->increment(v, adjustOnOverflow_);
 }
 
@@ -580,21 +585,9 @@ void Manipulability::addPose(const Eigen::Matrix4f& globalPose)
 {
     requireInitialized("addPose");
     const std::uint8_t e = static_cast<std::uint8_t>(getCurrentEntry());
-    const ws::Vector6f x = ws::poseToVector(toBase(globalPose), map_->spec().orientation);
-    ws::FillResult r;
-    r.posesAdded = 1;
-    r.any = true;
-    r.achievedMin = r.achievedMax = x;
-    ws::recordFill(*map_, r);
     ws::Voxel v;
-    if (map_->spec().voxelOf(x, v))
+    if (recordPose(globalPose, v))
         map_->set(v, std::max(map_->get(v), e));
-}
-
-void Manipulability::addCurrentTCPPose()
-{
-    requireInitialized("addCurrentTCPPose");
-    addPose(toMatrix4f(robot_->data().globalPose(chain_->tcp)));
 }
 
 void Manipulability::describe(ws::WorkspaceInfo& info) const

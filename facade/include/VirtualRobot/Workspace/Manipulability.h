@@ -30,7 +30,6 @@ class SIMOX_FACADE_EXPORT Manipulability : public WorkspaceRepresentation
     void smooth(unsigned int minNeighbors = 1);
 
     void addPose(const Eigen::Matrix4f& globalPose) override;
-    void addCurrentTCPPose() override;
     /// The measure's entry at the current configuration.
     int getCurrentEntry();
 

@@ -138,6 +138,8 @@ class SIMOX_FACADE_EXPORT WorkspaceRepresentation : public std::enable_shared_fr
     virtual void loaded(const simox::workspace::WorkspaceInfo& info);
     void requireInitialized(const char* what) const;
     simox::Pose toBase(const Eigen::Matrix4f& globalPose) const;
+    /// Counts one added pose in info() (loops, achieved bounds); v is its voxel, false outside the grid.
+    bool recordPose(const Eigen::Matrix4f& globalPose, simox::workspace::Voxel& v);
     simox::Pose baseGlobal() const;
 
     RobotPtr robot_;
