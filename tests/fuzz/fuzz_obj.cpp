@@ -5,7 +5,6 @@
 #include "fuzz_support.hpp"
 
 #include <simox/geometry/obj_loader.hpp>
-#include <simox/geometry/mesh_operations.hpp>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
@@ -17,18 +16,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }();
     (void)materials;
     const std::filesystem::path file = simox::fuzz::ScratchDir::write("input.obj", simox::fuzz::asString(data, size));
-    simox::fuzz::runGuarded("fuzz_obj", file.string(), [&] {
-        const simox::geometry::MeshFileHeader header = simox::geometry::MeshFileHeader::read(file);
-        loader.canRead(header);
-        const simox::geometry::MeshLoadResult result = loader.load(file);
-        try
-        {
-            simox::geometry::validate(result.mesh, file.string());
-        }
-        catch (const simox::Exception& error)
-        {
-            simox::fuzz::violated("fuzz_obj", std::string("the loaded mesh fails validation: ") + error.what());
-        }
-    });
+    simox::fuzz::checkMeshLoader("fuzz_obj", loader, file);
     return 0;
 }

@@ -12,6 +12,8 @@
 
 #include <simox/core/diagnostics.hpp>
 #include <simox/core/exception.hpp>
+#include <simox/geometry/mesh_loader.hpp>
+#include <simox/geometry/mesh_operations.hpp>
 
 #include <cstdint>
 #include <cstdio>
@@ -82,6 +84,26 @@ void runGuarded(const char* harness, const std::string& source, Body&& body)
     {
         violated(harness, "a non-std exception escaped");
     }
+}
+
+/// The body of a mesh-loader harness: `canRead` and `load` of `file`, guarded; a mesh the loader
+/// returns must pass TriMesh validation.
+inline void checkMeshLoader(const char* harness, const simox::geometry::MeshLoader& loader,
+                            const std::filesystem::path& file)
+{
+    runGuarded(harness, file.string(), [&] {
+        const simox::geometry::MeshFileHeader header = simox::geometry::MeshFileHeader::read(file);
+        loader.canRead(header);
+        const simox::geometry::MeshLoadResult result = loader.load(file);
+        try
+        {
+            simox::geometry::validate(result.mesh, file.string());
+        }
+        catch (const simox::Exception& error)
+        {
+            violated(harness, std::string("the loaded mesh fails validation: ") + error.what());
+        }
+    });
 }
 
 /// A private folder for harnesses whose code under test reads files (the mesh loaders take a
