@@ -78,7 +78,7 @@ TEST(XmlTextChecks, OtherEncodingsAreNamed)
     EXPECT_EQ(line, 1);
     EXPECT_EQ(message, "the XML declaration names the encoding 'ISO-8859-1'; Simox XML files are UTF-8 (convert "
                        "it, e.g. iconv -f ISO-8859-1 -t UTF-8)");
-    std::tie(message, line) = error("\xFF\xFE<\0a\0/\0>\0");
+    std::tie(message, line) = error(std::string("\xFF\xFE<\0a\0/\0>\0", 10));
     EXPECT_EQ(line, 1);
     EXPECT_NE(message.find("the file is UTF-16 (it begins with a UTF-16 byte order mark)"), std::string::npos) << message;
     std::tie(message, line) = error(std::string("\0<\0a\0/\0>", 8));
