@@ -4,16 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace simox::workspace
 {
 namespace
 {
 
-/// Calls f(value) for each of the 12 face neighbours of v inside the grid.
-template <class F> void forNeighbours(const WorkspaceMap& map, const Voxel& v, F&& f)
+/// The number and the sum of the non-zero entries among the 12 face neighbours of v inside the grid.
+std::pair<int, int> nonZeroNeighbours(const WorkspaceMap& map, const Voxel& v)
 {
     const Voxel& n = map.spec().numVoxels;
+    int count = 0, sum = 0;
     for (std::size_t k = 0; k < 6; ++k)
         for (int d : {-1, 1})
         {
@@ -21,8 +23,13 @@ template <class F> void forNeighbours(const WorkspaceMap& map, const Voxel& v, F
             w[k] += d;
             if (w[k] < 0 || w[k] >= n[k])
                 continue;
-            f(map.get(w));
+            if (const std::uint8_t e = map.get(w))
+            {
+                ++count;
+                sum += e;
+            }
         }
+    return {count, sum};
 }
 
 template <class F> void forAllVoxels(const WorkspaceGridSpec& s, F&& f)
@@ -120,16 +127,7 @@ std::uint64_t fillHoles(WorkspaceMap& map, int minNeighbors)
                  {
                      if (before.get(v) != 0)
                          return;
-                     int count = 0, sum = 0;
-                     forNeighbours(before, v,
-                                   [&](std::uint8_t e)
-                                   {
-                                       if (e)
-                                       {
-                                           ++count;
-                                           sum += e;
-                                       }
-                                   });
+                     const auto [count, sum] = nonZeroNeighbours(before, v);
                      if (count >= minNeighbors)
                      {
                          map.set(v, static_cast<std::uint8_t>(std::max(1L, std::lround(double(sum) / count))));
@@ -147,16 +145,7 @@ void smooth(WorkspaceMap& map, int minNeighbors)
                  [&](const Voxel& v)
                  {
                      const std::uint8_t self = before.get(v);
-                     int count = 0, sum = 0;
-                     forNeighbours(before, v,
-                                   [&](std::uint8_t e)
-                                   {
-                                       if (e)
-                                       {
-                                           ++count;
-                                           sum += e;
-                                       }
-                                   });
+                     auto [count, sum] = nonZeroNeighbours(before, v);
                      if (count < minNeighbors)
                          return;
                      if (self)
