@@ -129,7 +129,8 @@ void loadGeometrySpec(simox::model::GeometrySpec& spec, const simox::geometry::M
 namespace simox::io::detail
 {
 
-void loadNodeGeometry(simox::model::RobotModelBuilder& builder, const LoadOptions& options, MeshCache& cache)
+void loadNodeGeometry(simox::model::RobotModelBuilder& builder, const LoadOptions& options, MeshCache& cache,
+                      std::string_view nodeLabel)
 {
     using simox::model::Node;
     const simox::geometry::MeshLoaderSet& loaders = meshLoadersOr(options.meshLoaders);
@@ -138,13 +139,14 @@ void loadNodeGeometry(simox::model::RobotModelBuilder& builder, const LoadOption
     {
         Node& node = entry.node;
         auto onError = [&](const std::string& message) {
-            const std::string text = "node <" + node.name + ">: " + message;
+            const std::string text = std::string(nodeLabel) + " <" + node.name + ">: " + message;
             if (options.strict)
                 throw simox::Exception(node.sourceFile, node.sourceLine, text);
             if (warnings)
                 warnings(simox::Warning{node.sourceFile, node.sourceLine, text});
         };
-        if (options.robotDescription == RobotDescription::Full)
+        // A visual that is also the collision model is needed in CollisionModel mode too.
+        if (options.robotDescription == RobotDescription::Full || node.visualization.useAsCollisionModel)
             loadGeometrySpec(node.visualization, loaders, &cache, onError, warnings);
         if (node.visualization.useAsCollisionModel)
             node.collision = node.visualization;

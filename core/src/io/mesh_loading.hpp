@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -50,6 +51,7 @@ namespace simox::io::detail
 /// Loads the meshes of every node and sensor of `builder` as options.robotDescription says
 /// (collision models become the visuals in CollisionModel mode), and fills in the physics
 /// defaults that need a mesh (spec 3.10). A mesh that cannot be loaded is a warning at the
-/// node's FILE:LINE, an error when options.strict.
-void loadNodeGeometry(simox::model::RobotModelBuilder& builder, const LoadOptions& options, MeshCache& cache);
+/// node's FILE:LINE ("<nodeLabel> <name>: ..."), an error when options.strict.
+void loadNodeGeometry(simox::model::RobotModelBuilder& builder, const LoadOptions& options, MeshCache& cache,
+                      std::string_view nodeLabel = "node");
 } // namespace simox::io::detail

@@ -604,38 +604,7 @@ void RobotReader::readEndEffector(const Element& e, RobotModelBuilder& builder)
 
 void RobotReader::loadMeshes(RobotModelBuilder& builder)
 {
-    const simox::geometry::MeshLoaderSet& loaders = meshLoadersOr(options_.meshLoaders);
-    for (RobotModelBuilder::NodeEntry& entry : builder.nodes())
-    {
-        Node& node = entry.node;
-        auto onError = [&](const std::string& message) {
-            const std::string text = "RobotNode <" + node.name + ">: " + message;
-            if (options_.strict)
-                throw simox::Exception(node.sourceFile, node.sourceLine, text);
-            if (warnings_)
-                warnings_(simox::Warning{node.sourceFile, node.sourceLine, text});
-        };
-        loadGeometrySpec(node.visualization, loaders, &meshes_, onError, warnings_);
-        if (node.visualization.useAsCollisionModel)
-            node.collision = node.visualization;
-        else
-            loadGeometrySpec(node.collision, loaders, &meshes_, onError, warnings_);
-        if (options_.robotDescription == RobotDescription::CollisionModel)
-            node.visualization = node.collision; // visuals are rebuilt from the collision models
-
-        // Physics defaults that need the mesh (spec 3.10).
-        const simox::geometry::TriMesh* mesh = node.collision.hasMesh()       ? node.collision.mesh.get()
-                                               : node.visualization.hasMesh() ? node.visualization.mesh.get()
-                                                                              : nullptr;
-        simox::model::Physics& p = node.physics;
-        if (p.comLocation == simox::model::Physics::CoMLocation::VisualizationBBoxCenter)
-            p.localCoM = mesh ? Eigen::Vector3d(simox::geometry::boundingBoxCenter(*mesh).cast<double>())
-                             : Eigen::Vector3d::Zero();
-        if (!p.inertiaGiven)
-            p.inertia = simox::geometry::defaultInertia(static_cast<float>(p.massKg), mesh).cast<double>();
-    }
-    for (RobotModelBuilder::SensorEntry& s : builder.sensors())
-        loadGeometrySpec(s.sensor.visualization, loaders, &meshes_, [](const std::string&) {}, warnings_);
+    loadNodeGeometry(builder, options_, meshes_, "RobotNode");
 }
 
 namespace
