@@ -105,6 +105,16 @@ TEST(XmlTextChecks, AnAttributeGivenTwiceIsRefused)
     std::tie(message, line) = error("<a Name='1' name='2'/>");
     EXPECT_EQ(message, "attribute 'name' given twice in <a> (first 'Name' on line 1)");
     EXPECT_NO_THROW(Document::parse("<a x='1' y='1'><b x='2'/></a>", "t.xml"));
+    // Past the first 16 attributes the check goes through an index: the same answers.
+    std::string many = "<a";
+    for (int i = 0; i < 40; ++i)
+        many += " k" + std::to_string(i) + "='1'";
+    EXPECT_NO_THROW(Document::parse(many + "/>", "t.xml"));
+    std::tie(message, line) = error(many + " K3='2'/>");
+    EXPECT_EQ(message, "attribute 'K3' given twice in <a> (first 'k3' on line 1)");
+    std::tie(message, line) = error(many + "\n k39='2'/>");
+    EXPECT_EQ(line, 2);
+    EXPECT_EQ(message, "attribute 'k39' given twice in <a> (first 'k39' on line 1)");
 }
 
 } // namespace

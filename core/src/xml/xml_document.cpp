@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iterator>
+#include <unordered_map>
 #include <simox/xml/xml_document.hpp>
 
 namespace simox::xml
@@ -235,6 +236,11 @@ class Parser
     std::vector<Element*> stack_; // open elements, innermost last
     std::string scratch_;
     std::vector<Attribute> attributes_; // reused, so each element gets an exactly sized vector
+    /// The earlier attribute of the element being read whose name equals `name` ignoring case.
+    const Attribute* earlierAttribute(std::string_view name);
+    // Folded name -> index in attributes_, for elements with many attributes (else quadratic).
+    std::unordered_map<std::string, std::size_t> attributeIndex_;
+    std::size_t indexed_ = 0; // attributes_[0, indexed_) are in attributeIndex_
 };
 
 void Parser::dismantle(std::unique_ptr<Element> root) noexcept
@@ -478,6 +484,31 @@ void Parser::checkEncoding()
     }
 }
 
+const Attribute* Parser::earlierAttribute(std::string_view name)
+{
+    // A scan for the few attributes an element usually has; an index beyond, so that one
+    // element with very many attributes is not quadratic.
+    constexpr std::size_t kScanned = 16;
+    if (attributes_.size() < kScanned)
+    {
+        for (const Attribute& a : attributes_)
+            if (equalsIgnoreCase(a.name, name))
+                return &a;
+        return nullptr;
+    }
+    auto folded = [](std::string_view text)
+    {
+        std::string out(text);
+        for (char& c : out)
+            c = asciiLower(c);
+        return out;
+    };
+    for (; indexed_ < attributes_.size(); ++indexed_)
+        attributeIndex_.emplace(folded(attributes_[indexed_].name), indexed_);
+    const auto found = attributeIndex_.find(folded(name));
+    return found != attributeIndex_.end() ? &attributes_[found->second] : nullptr;
+}
+
 void Parser::skipPast(std::string_view terminator, std::size_t from, const char* what)
 {
     const char* start = p_ + from;
@@ -555,6 +586,8 @@ void Parser::parseStartTag()
     while (p_ < end_ && isSpace(*p_))
         ++p_;
     attributes_.clear();
+    attributeIndex_.clear();
+    indexed_ = 0;
     while (p_ < end_ && isAttributeNameChar(*p_))
     {
         const char* attrStart = p_;
@@ -563,11 +596,10 @@ void Parser::parseStartTag()
         const std::string_view attrName(attrStart, static_cast<std::size_t>(p_ - attrStart));
         // Attributes are looked up ignoring case: a second one of the same name would be
         // silently ignored (the first wins), so it is an error.
-        for (const Attribute& earlier : attributes_)
-            if (equalsIgnoreCase(earlier.name, attrName))
-                fail(attrStart, "attribute '" + shown(attrName) + "' given twice in <" +
-                                    shown(e->name_) + "> (first '" + shown(earlier.name) +
-                                    "' on line " + std::to_string(earlier.line) + ")");
+        if (const Attribute* earlier = earlierAttribute(attrName))
+            fail(attrStart, "attribute '" + shown(attrName) + "' given twice in <" +
+                                shown(e->name_) + "> (first '" + shown(earlier->name) +
+                                "' on line " + std::to_string(earlier->line) + ")");
         Attribute& attr = attributes_.emplace_back();
         attr.name.assign(attrName.data(), attrName.size());
         attr.line = lineAt(attrStart);
