@@ -64,12 +64,6 @@ double reachFrom(const model::RobotModel& model, const collision::Body& body,
     return reach;
 }
 
-bool isAncestorOrSelf(const model::RobotModel& model, model::NodeIndex ancestor,
-                      model::NodeIndex node)
-{
-    return node >= ancestor && node < model.node(ancestor).subtreeEnd;
-}
-
 /// Per movable joint: the most it can move the two bodies of any pair towards each other per
 /// unit of its value (a revolute joint moves a point at distance r from its origin by at most
 /// r * |dq|, a prismatic one by |axis| * |dq|). Bodies without a node (targets) do not move.
@@ -86,7 +80,7 @@ std::vector<HandWorld::Reach> pairReach(const model::RobotModel& model,
         auto bodyReach = [&](collision::BodyIndex b)
         {
             const collision::Body& body = world.body(b);
-            if (body.node == model::kNoIndex || !isAncestorOrSelf(model, k, body.node))
+            if (body.node == model::kNoIndex || !model.isAncestorOrSelf(k, body.node))
                 return 0.0;
             if (joint.joint.type == model::JointType::Prismatic)
                 return joint.joint.axis.norm();
