@@ -8,6 +8,7 @@
 #include <VirtualRobot/Obstacle.h>
 #include <VirtualRobot/Robot.h>
 #include <VirtualRobot/Scene.h>
+#include <VirtualRobot/XML/RobotIO.h>
 #include <VirtualRobot/XML/SceneIO.h>
 #include <simox/collision/collision_world.hpp>
 #include <simox/collision/pqp_backend.hpp>
@@ -139,6 +140,48 @@ TEST(RobotClearance, LeverArmBoundsHoldForTheLinksMotion)
             }
         }
     }
+}
+
+// A prismatic joint below the planned revolute one (here not planned, held at 300 mm) moves the
+// link away from the revolute axis: its stroke belongs in the lever arm.
+TEST(RobotClearance, LeverArmCoversAPrismaticStrokeOnTheWay)
+{
+    const std::string xml =
+        "<Robot Type='Slider' RootNode='Base'>"
+        "<RobotNode name='Base'><Child name='Turn'/></RobotNode>"
+        "<RobotNode name='Turn'><Joint type='revolute'><Axis x='0' y='0' z='1'/>"
+        "<Limits lo='-180' hi='180' units='degree'/></Joint><Child name='Slide'/></RobotNode>"
+        "<RobotNode name='Slide'><Joint type='prismatic'><TranslationDirection x='1' y='0' z='0'/>"
+        "<Limits lo='0' hi='300' units='mm'/></Joint><Child name='Tip'/></RobotNode>"
+        "<RobotNode name='Tip'><Visualization><Primitives><Box width='20' height='20' "
+        "depth='20'/></Primitives><UseAsCollisionModel/></Visualization></RobotNode>"
+        "</Robot>";
+    const VirtualRobot::RobotPtr robot = VirtualRobot::RobotIO::createRobotFromString(xml);
+    ASSERT_TRUE(robot);
+    const simox::model::RobotModel& model = robot->model();
+    simox::model::RobotData reference(model);
+    simox::model::setJointValue(model, reference, model.findNode("Slide"), 300.0);
+    simox::collision::CollisionWorldBuilder builder(
+        std::make_shared<const simox::collision::PqpBackend>());
+    builder.setRobot(robot->modelPtr());
+    builder.addObstacle("far", VirtualRobot::Obstacle::createBox(10, 10, 10)
+                                   ->getCollisionModel()
+                                   ->getTriMeshModel(),
+                        simox::math::translation(Eigen::Vector3d(0, 0, 1000)));
+    const simox::collision::CollisionWorldPtr world = builder.build();
+    auto checker = std::make_shared<simox::planning::RobotStateValidityChecker>(
+        world, std::vector<simox::model::NodeIndex>{model.findNode("Turn")}, reference,
+        world->pairsBetween(world->robotBodies(), world->environmentBodies()));
+    const simox::planning::RobotClearance clearance(checker);
+    ASSERT_EQ(clearance.displacementBounds().size(), 1);
+    // The tip's far corners are some 310 mm from the axis.
+    EXPECT_GE(clearance.displacementBounds()[0], 310.0);
+    const double dq = 0.01;
+    const auto da = checker->dataAt(State::Constant(1, 0.0));
+    const auto db = checker->dataAt(State::Constant(1, dq));
+    const simox::model::NodeIndex tip = model.findNode("Tip");
+    EXPECT_LE((db.globalPose(tip).translation() - da.globalPose(tip).translation()).norm(),
+              clearance.displacementBounds()[0] * dq);
 }
 
 TEST(ClearanceMotionValidator, PandaShelfPathsHaveNoGrazes)

@@ -3,6 +3,7 @@
 #include <simox/core/exception.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace simox::planning
@@ -33,11 +34,19 @@ RobotClearance::RobotClearance(std::shared_ptr<const RobotStateValidityChecker> 
         {
             if (body.node == model::kNoIndex || !robot.isAncestorOrSelf(joint, body.node))
                 continue;
-            // The node's origin is at most the sum of the offsets below the joint from the
-            // joint's origin, whatever the joints in between do.
+            // The node's origin is at most the sum of the offsets below the joint, plus the
+            // strokes of the prismatic joints on the way, from the joint's origin, whatever the
+            // joints in between do.
             double reach = 0.0;
             for (model::NodeIndex n = body.node; n != joint; n = robot.node(n).parent)
-                reach += robot.node(n).localTransform.translation().norm();
+            {
+                const model::Node& node = robot.node(n);
+                reach += node.localTransform.translation().norm();
+                if (node.joint.type == model::JointType::Prismatic)
+                    reach += std::max(std::abs(node.joint.limits.lo + node.joint.offset),
+                                      std::abs(node.joint.limits.hi + node.joint.offset)) *
+                             node.joint.axis.norm();
+            }
             const Eigen::Vector3d lo = body.localBounds.min.cast<double>();
             const Eigen::Vector3d hi = body.localBounds.max.cast<double>();
             const Eigen::Vector3d centre = body.pose * (0.5 * (lo + hi));
