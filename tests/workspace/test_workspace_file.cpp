@@ -359,6 +359,15 @@ TEST(WorkspaceFile, SaveIsAtomicAndLoadNamesTheFile)
     {
         EXPECT_NE(std::string(e.what()).find("nope.bin"), std::string::npos);
     }
+    try
+    {
+        loadWorkspace(dir.string()); // a folder (or a FIFO, /dev/zero) is refused before it is read
+        FAIL();
+    }
+    catch (const Exception& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
     // Truncated on disk: the path and offset are named.
     {
         std::ofstream out(dir / "short.bin", std::ios::binary);

@@ -1,5 +1,7 @@
 #include <simox/workspace/workspace_file.hpp>
 
+#include "../geometry/read_file.hpp"
+
 #include <simox/core/atomic_file.hpp>
 #include <simox/core/exception.hpp>
 #include <simox/workspace/workspace_fill.hpp>
@@ -8,8 +10,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 namespace simox::workspace
@@ -534,12 +534,7 @@ void saveWorkspace(const WorkspaceMap& map, const std::string& path, FileVersion
 
 WorkspaceMap loadWorkspace(const std::string& path, FileVersion* versionRead)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Exception(path + ": cannot open the workspace file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parseWorkspace(ss.str(), path, versionRead);
+    return parseWorkspace(geometry::detail::readWholeFile(path), path, versionRead);
 }
 
 } // namespace simox::workspace
