@@ -135,7 +135,13 @@ TEST(FormatRoundTrips, UrdfThroughSimoxXmlAndUrdfAgain)
         EXPECT_EQ(viaSimox->numberOfNodes(), original->numberOfNodes());
         expectSameRobot(*original, *viaSimox);
         // Joint names survive, so the URDF's names still set the joints.
-        EXPECT_EQ(viaSimox->findNode("panda_joint2") != model::kNoIndex, original->findNode("panda_joint2") != model::kNoIndex);
+        for (model::NodeIndex n : original->jointNodes())
+        {
+            const model::NodeIndex m = viaSimox->findNode(original->node(n).name);
+            ASSERT_NE(m, model::kNoIndex) << original->node(n).name;
+            EXPECT_FALSE(original->node(n).joint.name.empty()) << original->node(n).name;
+            EXPECT_EQ(viaSimox->node(m).joint.name, original->node(n).joint.name) << original->node(n).name;
+        }
 
         io::UrdfWriteOptions o;
         o.relativeTo = dir.path;
