@@ -1,3 +1,5 @@
+#include "facade_contact.hpp"
+
 #include <VirtualRobot/CollisionDetection/CollisionChecker.h>
 #include <VirtualRobot/CollisionDetection/CollisionModel.h>
 #include <VirtualRobot/EndEffector/EndEffector.h>
@@ -277,20 +279,9 @@ EndEffector::moveActors(const std::vector<SceneObjectPtr>& obstacles, float step
     const std::vector<EndEffectorActorPtr> actors = getActors();
     std::vector<ContactInfo> contacts;
     for (const simox::grasping::ContactInfo& c : result.contacts)
-    {
-        ContactInfo contact;
-        contact.eef = self();
-        contact.actor = c.actor < actors.size() ? actors[c.actor] : nullptr;
-        contact.robotNode = nodeAt(c.link);
-        contact.obstacle = targets[c.target];
-        contact.distance = static_cast<float>(c.distance);
-        contact.contactPointFingerLocal = c.contactPointFingerLocal.cast<float>();
-        contact.contactPointObstacleLocal = c.contactPointObstacleLocal.cast<float>();
-        contact.contactPointFingerGlobal = c.contactPointFingerGlobal.cast<float>();
-        contact.contactPointObstacleGlobal = c.contactPointObstacleGlobal.cast<float>();
-        contact.approachDirectionGlobal = c.approachDirectionGlobal.cast<float>();
-        contacts.push_back(std::move(contact));
-    }
+        contacts.push_back(facadeContact(c, self(),
+                                         c.actor < actors.size() ? actors[c.actor] : nullptr,
+                                         nodeAt(c.link), targets[c.target]));
     return contacts;
 }
 
@@ -319,20 +310,8 @@ void EndEffector::addStaticPartContacts(const SceneObjectPtr& obstacle,
     simox::grasping::addStaticPartContacts(hand, robot_->data(), 0,
                                            -approachDir.cast<double>(), found, maxDistance);
     for (std::size_t i = before; i < found.size(); ++i)
-    {
-        const simox::grasping::ContactInfo& c = found[i];
-        ContactInfo contact;
-        contact.eef = self();
-        contact.robotNode = nodeAt(c.link);
-        contact.obstacle = obstacle;
-        contact.distance = static_cast<float>(c.distance);
-        contact.contactPointFingerLocal = c.contactPointFingerLocal.cast<float>();
-        contact.contactPointObstacleLocal = c.contactPointObstacleLocal.cast<float>();
-        contact.contactPointFingerGlobal = c.contactPointFingerGlobal.cast<float>();
-        contact.contactPointObstacleGlobal = c.contactPointObstacleGlobal.cast<float>();
-        contact.approachDirectionGlobal = c.approachDirectionGlobal.cast<float>();
-        contacts.push_back(std::move(contact));
-    }
+        contacts.push_back(
+            facadeContact(found[i], self(), nullptr, nodeAt(found[i].link), obstacle));
 }
 
 std::string EndEffector::toString() const

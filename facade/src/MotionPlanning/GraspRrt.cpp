@@ -1,3 +1,5 @@
+#include "../EndEffector/facade_contact.hpp"
+
 #include <MotionPlanning/CSpace/CSpaceSampled.h>
 #include <MotionPlanning/CSpace/CSpaceTree.h>
 #include <MotionPlanning/Planner/GraspRrt.h>
@@ -119,20 +121,9 @@ bool GraspRrt::plan(bool quiet)
         info.graspScore = static_cast<float>(found.score);
         info.distanceToObject = static_cast<float>(found.distance);
         for (const simox::grasping::ContactInfo& c : record.contacts)
-        {
-            VirtualRobot::EndEffector::ContactInfo contact;
-            contact.eef = eef_;
-            contact.actor = c.actor < actors.size() ? actors[c.actor] : nullptr;
-            contact.robotNode = robot->getRobotNodeAt(c.link);
-            contact.obstacle = object_;
-            contact.distance = static_cast<float>(c.distance);
-            contact.contactPointFingerLocal = c.contactPointFingerLocal.cast<float>();
-            contact.contactPointObstacleLocal = c.contactPointObstacleLocal.cast<float>();
-            contact.contactPointFingerGlobal = c.contactPointFingerGlobal.cast<float>();
-            contact.contactPointObstacleGlobal = c.contactPointObstacleGlobal.cast<float>();
-            contact.approachDirectionGlobal = c.approachDirectionGlobal.cast<float>();
-            info.contacts.push_back(std::move(contact));
-        }
+            info.contacts.push_back(VirtualRobot::facadeContact(
+                c, eef_, c.actor < actors.size() ? actors[c.actor] : nullptr,
+                robot->getRobotNodeAt(c.link), object_));
         if (solved && solutionGrasp_ < 0 && goal_->accepts(found) &&
             (found.state - result_.path.back()).norm() <= 1e-9)
             solutionGrasp_ = static_cast<int>(grasps_.size());
