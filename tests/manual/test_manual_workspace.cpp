@@ -216,6 +216,13 @@ TEST(ManualWorkspace, ManipulabilityWithJointLimitPenaltyAndSmoothing)
     const float q = measure->getPoseQuality();
     EXPECT_EQ(manipulability->getCurrentEntry(),
               std::max(1, static_cast<int>(std::lround(255.0 * std::min(1.0f, q / maxManip)))));
+    // addCurrentTCPPose (the base's, through Manipulability::addPose) counts the pose and keeps the cell's maximum.
+    const int loopsBefore = manipulability->getBuildUpLoops();
+    const Eigen::Matrix4f tcpPose = manipulability->getTCP()->getGlobalPose();
+    const int entryBefore = manipulability->getEntry(tcpPose);
+    manipulability->addCurrentTCPPose();
+    EXPECT_EQ(manipulability->getBuildUpLoops(), loopsBefore + 1);
+    EXPECT_EQ(manipulability->getEntry(tcpPose), std::max(entryBefore, manipulability->getCurrentEntry()));
     // The extended measure never exceeds the plain one without penalty.
     PoseQualityManipulabilityPtr plain(new PoseQualityManipulability(rns));
     PoseQualityExtendedManipulabilityPtr extended(new PoseQualityExtendedManipulability(rns));
