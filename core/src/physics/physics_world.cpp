@@ -38,12 +38,10 @@ std::shared_ptr<PhysicsWorld> PhysicsEngine::createWorld(const WorldSpec& spec)
 namespace
 {
 
-Pose parentPose(const WorldSpec& spec, int parent, const std::vector<BodyState>* states)
+/// The parent's initial pose (the world's for parent -1).
+Pose parentPose(const WorldSpec& spec, int parent)
 {
-    if (parent < 0)
-        return Pose::Identity();
-    return states ? (*states)[static_cast<std::size_t>(parent)].pose
-                  : spec.bodies[static_cast<std::size_t>(parent)].pose;
+    return parent < 0 ? Pose::Identity() : spec.bodies[static_cast<std::size_t>(parent)].pose;
 }
 
 /// The angle of the rotation `r` about the unit axis `a` (the twist of a swing-twist split).
@@ -62,9 +60,10 @@ PhysicsWorld::PhysicsWorld(std::shared_ptr<const PhysicsEngine> engine, WorldSpe
 {
     for (const JointSpec& joint : spec_.joints)
     {
-        const Pose parent = parentPose(spec_, joint.parent, nullptr);
+        const Pose parent = parentPose(spec_, joint.parent);
         childInParent0_.push_back(parent.inverse() *
                                   spec_.bodies[static_cast<std::size_t>(joint.child)].pose);
+        axisInParent_.push_back((parent.linear().transpose() * joint.axis).normalized());
         positions_.push_back(joint.position);
     }
 }
@@ -179,8 +178,7 @@ double PhysicsWorld::rawPosition(int index, double near) const
     const Pose parent = spec.parent < 0 ? Pose::Identity() : backend_->bodyState(spec.parent).pose;
     const Pose child = backend_->bodyState(spec.child).pose;
     const Pose& c0 = childInParent0_[static_cast<std::size_t>(index)];
-    const Pose parent0 = parentPose(spec_, spec.parent, nullptr);
-    const Eigen::Vector3d axisInParent = (parent0.linear().transpose() * spec.axis).normalized();
+    const Eigen::Vector3d& axisInParent = axisInParent_[static_cast<std::size_t>(index)];
     const Pose childInParent = parent.inverse() * child;
     if (spec.kind == JointKind::Prismatic)
         return spec.position +
@@ -206,9 +204,8 @@ JointState PhysicsWorld::joint(int index) const
     state.position = positions_[static_cast<std::size_t>(index)];
     const BodyState parent = spec.parent < 0 ? BodyState{} : backend_->bodyState(spec.parent);
     const BodyState child = backend_->bodyState(spec.child);
-    const Pose parent0 = parentPose(spec_, spec.parent, nullptr);
     const Eigen::Vector3d axis =
-        parent.pose.linear() * (parent0.linear().transpose() * spec.axis).normalized();
+        parent.pose.linear() * axisInParent_[static_cast<std::size_t>(index)];
     const Pose child0 = spec_.bodies[static_cast<std::size_t>(spec.child)].pose;
     const Eigen::Vector3d anchor = child.pose * (child0.inverse() * spec.anchor);
     const JointFeedback feedback = backend_->jointFeedback(index);

@@ -203,6 +203,8 @@ class SIMOX_CORE_EXPORT PhysicsWorld
     std::vector<JointCommand> commands_;
     /// Per joint: the child's initial pose in the parent's, for the readback.
     std::vector<Pose> childInParent0_;
+    /// Per joint: the unit axis in the parent's frame (the world's for parent -1).
+    std::vector<Eigen::Vector3d> axisInParent_;
     /// Per joint: the unwrapped position after the last step.
     std::vector<double> positions_;
     double time_ = 0.0;
