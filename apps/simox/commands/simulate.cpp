@@ -3,6 +3,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "model_files.hpp"
+#include "numeric_option.hpp"
 #include "option_values.hpp"
 
 #include <VirtualRobot/ManipulationObject.h>
@@ -163,11 +164,7 @@ int runSimulate(int argc, char** argv)
         if (a == "--backend")
             backendName = value("an engine (bullet, ode)");
         else if (a == "--seconds")
-        {
-            seconds = parseFiniteNumber(a, value("a number of seconds"));
-            if (!(seconds >= 0.0))
-                throw UsageError("simulate: --seconds: expected a number >= 0, got " + options.rest[i]);
-        }
+            seconds = parseNumberOption(a, value("a number of seconds"), NumberRange::nonNegative());
         else if (a == "--step-ms")
             stepMs = parseFiniteNumber(a, value("milliseconds"));
         else if (a == "--trajectory")
