@@ -577,10 +577,7 @@ public:
     std::shared_ptr<const simox::model::RobotModel> read(const simox::xml::Document& document, const fs::path& file,
                                                          const LoadOptions& options) const override
     {
-        LoadOptions o = options;
-        if (!o.warnings)
-            o.warnings = simox::stderrWarningSink();
-        return MjcfReader(document, file, o).read();
+        return MjcfReader(document, file, withWarningSink(options)).read();
     }
 };
 } // namespace

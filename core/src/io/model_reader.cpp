@@ -149,6 +149,14 @@ std::optional<fs::path> resolveModelFile(const std::string& uri, const fs::path&
     return std::nullopt;
 }
 
+LoadOptions withWarningSink(const LoadOptions& options)
+{
+    LoadOptions o = options;
+    if (!o.warnings)
+        o.warnings = simox::stderrWarningSink();
+    return o;
+}
+
 std::vector<double> parseNumbers(const simox::xml::Element& e, const simox::xml::Attribute& a, std::size_t count)
 {
     std::vector<double> values;

@@ -23,6 +23,10 @@ namespace simox::io::detail
 {
 
 const ModelReader& simoxXmlReader();
+
+/// `options` with the warning sink defaulted to stderr when it has none (what every reader
+/// entry point gives its reader).
+LoadOptions withWarningSink(const LoadOptions& options);
 const ModelReader& urdfReader();
 const ModelReader& mjcfReader();
 

@@ -617,10 +617,7 @@ public:
                                                          const std::filesystem::path& file,
                                                          const LoadOptions& options) const override
     {
-        LoadOptions o = options;
-        if (!o.warnings)
-            o.warnings = simox::stderrWarningSink();
-        RobotReader reader(o);
+        RobotReader reader(withWarningSink(options));
         return reader.read(document, file.parent_path().string(), file.string());
     }
 };
@@ -634,17 +631,6 @@ const ModelReader& simoxXmlReader()
 
 } // namespace detail
 
-namespace
-{
-LoadOptions withWarningSink(const LoadOptions& options)
-{
-    LoadOptions o = options;
-    if (!o.warnings)
-        o.warnings = simox::stderrWarningSink();
-    return o;
-}
-} // namespace
-
 std::shared_ptr<const model::RobotModel> loadRobotModel(const std::filesystem::path& file,
                                                         const LoadOptions& options)
 {
@@ -654,7 +640,8 @@ std::shared_ptr<const model::RobotModel> loadRobotModel(const std::filesystem::p
                                "cannot open robot file: " + dataFileNotFoundReason(file.string()));
     const simox::xml::Document document = simox::xml::Document::parseFile(resolved->string());
     // The format by content (model_reader.hpp): URDF and MJCF files load wherever Simox XML does.
-    return modelReader(detectModelFormat(document)).read(document, *resolved, withWarningSink(options));
+    // Each reader defaults the warning sink to stderr itself.
+    return modelReader(detectModelFormat(document)).read(document, *resolved, options);
 }
 
 std::shared_ptr<const model::RobotModel> loadRobotModelFromString(const std::string& xml,
@@ -664,8 +651,8 @@ std::shared_ptr<const model::RobotModel> loadRobotModelFromString(const std::str
     const simox::xml::Document document = simox::xml::Document::parse(xml, "<string>");
     const ModelFormat format = detectModelFormat(document);
     if (format != ModelFormat::SimoxXml)
-        return modelReader(format).read(document, basePath / "", withWarningSink(options));
-    detail::RobotReader reader(withWarningSink(options));
+        return modelReader(format).read(document, basePath / "", options);
+    detail::RobotReader reader(detail::withWarningSink(options));
     return reader.read(document, basePath.string(), "");
 }
 

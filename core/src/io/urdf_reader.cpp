@@ -511,10 +511,7 @@ public:
     std::shared_ptr<const simox::model::RobotModel> read(const simox::xml::Document& document, const fs::path& file,
                                                          const LoadOptions& options) const override
     {
-        LoadOptions o = options;
-        if (!o.warnings)
-            o.warnings = simox::stderrWarningSink();
-        return UrdfReader(document, file, o).read();
+        return UrdfReader(document, file, withWarningSink(options)).read();
     }
 };
 } // namespace
