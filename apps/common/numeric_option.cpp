@@ -2,8 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <system_error>
 
 namespace simox::tool
@@ -14,17 +12,11 @@ namespace
 
 std::string formatNumber(double value)
 {
+    // The shortest form that reads back the same value, fixed or scientific, whichever is shorter
+    // (1000 stays "1000", not %g's "1e+03"): the rule of the XML readers' messages.
     char buffer[64];
-    std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-    // The shortest of %g forms that reads back the same value.
-    for (int precision = 1; precision < 17; ++precision)
-    {
-        char shorter[64];
-        std::snprintf(shorter, sizeof(shorter), "%.*g", precision, value);
-        if (std::strtod(shorter, nullptr) == value)
-            return shorter;
-    }
-    return buffer;
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    return std::string(buffer, result.ptr);
 }
 
 std::string describeIntegerRange(std::int64_t min, std::int64_t max)

@@ -173,9 +173,7 @@ int runSimulate(int argc, char** argv)
             framesDir = value("a folder");
         else if (a == "--fps")
         {
-            fps = parseFiniteNumber(a, value("frames per second"));
-            if (!(fps > 0.0) || fps > 1000.0)
-                throw UsageError("simulate: --fps: expected a number in (0, 1000], got " + options.rest[i]);
+            fps = parseNumberOption(a, value("frames per second"), {0.0, 1000.0, true, false});
         }
         else if (a.rfind("-", 0) == 0)
             throw UsageError("simulate: unknown option '" + a + "'");
