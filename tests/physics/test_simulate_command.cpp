@@ -1,6 +1,7 @@
 // simox simulate, run as a user runs it: the demo scene on each engine (JSON keys, the objects on
 // the table, the trajectory followed), frames, bad input (exit 2, nothing written).
 #include "physics_test_support.hpp"
+#include "skip_policy.hpp"
 #include "temp_dir.hpp"
 #include "tool_run.hpp"
 
@@ -76,6 +77,8 @@ TEST_P(SimulateCommand, DemoSceneHoldsTheObjectsOnTheTable)
 TEST_P(SimulateCommand, FramesArePicturesAtTheAskedRate)
 {
     // 0.2 s at 10 frames per second: the frames at 0, 0.1 and 0.2 s, each a PNG of the view.
+    if (!simox::test::pluginBuilt("visualization", "osg"))
+        SIMOX_SKIP_OR_FAIL("the visualization plugin 'osg' is not built (simulate --frames renders with it)");
     simox::test::TempDir dir;
     const std::filesystem::path frames = dir.path / "frames";
     const simox::test::ToolRun run = simox::test::runCommand(
