@@ -388,6 +388,37 @@ TEST(BadInput, MeshFormatComesFromTheContent)
            "mesh cut.stl", 2, {"cut.stl"}});
 }
 
+// Text that is not UTF-8 reaching --json output through a path (file names may hold any byte):
+// one rule for every command (apps/simox/json_output.hpp): the JSON is written with U+FFFD for
+// each invalid byte and a warning says so; never the JSON library's exception text.
+TEST(BadInput, InvalidUtf8InAPathReachingJsonIsReplacedWithAWarning)
+{
+    const std::string warning = "simox: warning: the JSON output holds text that is not valid UTF-8";
+    const std::string mesh = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const std::vector<Case> cases{
+        {"utf8-path-info", {{"bad\xFF.xml", robot()}}, "info 'bad\xFF.xml' --json", 0, {warning, "U+FFFD"}, "",
+         {"json.exception", "type_error"}},
+        {"utf8-path-info-folder", {{"d\xE9/robot.xml", robot()}}, "info 'd\xE9/robot.xml' --json", 0, {warning}, "",
+         {"json.exception"}},
+        {"utf8-path-mesh", {{"m\xFE.obj", mesh}}, "mesh 'm\xFE.obj' --json", 0, {warning}, "", {"json.exception"}},
+        // Without --json the bytes are printed as they are, with no warning.
+        {"utf8-path-info-text", {{"bad\xFF.xml", robot()}}, "info 'bad\xFF.xml'", 0, {}, "", {warning}},
+        // A valid UTF-8 name is written as it is, with no warning.
+        {"utf8-path-valid", {{"K\xC3\xB6rper.xml", robot()}}, "info 'K\xC3\xB6rper.xml' --json", 0, {}, "", {warning}},
+    };
+    for (const Case& c : cases)
+        check(c);
+
+    // What is written is JSON, with U+FFFD where the byte was.
+    const fs::path dir = caseDir("utf8-path-json");
+    std::ofstream(dir / "bad\xFF.xml") << robot();
+    const ToolRun result = run({"", {}, "info 'bad\xFF.xml' --json", 0, {}}, dir);
+    ASSERT_EQ(result.status, 0) << result.err;
+    const nlohmann::json j = nlohmann::json::parse(result.out);
+    EXPECT_NE(j.at("file").get<std::string>().find("bad\xEF\xBF\xBD.xml"), std::string::npos) << result.out;
+    EXPECT_EQ(j.at("kind"), "robot") << result.out;
+}
+
 // ------------------------------------------------------------------------------------------------
 // Cases that were already handled well, kept in the table so that they stay so.
 

@@ -15,6 +15,8 @@
 #include <simox/collision/collision_world.hpp>
 #include <simox/model/kinematics.hpp>
 
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cctype>
@@ -164,7 +166,7 @@ int runCollide(int argc, char** argv)
                               {"first", point(nearest.pointOnFirst)},
                               {"second", point(nearest.pointOnSecond)}};
         }
-        std::cout << out.dump(2) << '\n';
+        std::cout << jsonText(out) << '\n';
     }
     else
     {

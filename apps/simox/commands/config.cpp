@@ -5,6 +5,8 @@
 
 #include <iomanip>
 #include <iostream>
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 
@@ -94,7 +96,7 @@ int runConfig(int argc, char** argv)
             }
             result["plugin_parameters"].push_back(entry);
         }
-        std::cout << result.dump(2) << '\n';
+        std::cout << jsonText(result) << '\n';
         return 0;
     }
 

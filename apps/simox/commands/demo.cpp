@@ -29,6 +29,8 @@
 #include <simox/visualization/image.hpp>
 #include <simox/visualization/visualization_backend.hpp>
 
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -434,7 +436,7 @@ int runPipeline(const std::string& sceneFile, const DemoSettings& settings,
     summary["physics"] = "not run: no physics-engine plugin in this build";
 
     if (options.json)
-        std::cout << summary.dump(2) << '\n';
+        std::cout << jsonText(summary) << '\n';
     else
     {
         std::printf("\npipeline (seed %llu):\n", static_cast<unsigned long long>(settings.seed));

@@ -9,6 +9,8 @@
 
 #include <simox/model/kinematics.hpp>
 
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <charconv>
@@ -90,7 +92,7 @@ int runFk(int argc, char** argv)
                 entry["joint_value"] = model::jointValue(model, data, i);
             nodes.push_back(entry);
         }
-        std::cout << nlohmann::json{{"nodes", nodes}}.dump(2) << '\n';
+        std::cout << jsonText(nlohmann::json{{"nodes", nodes}}) << '\n';
         return 0;
     }
     std::cout << std::left << std::setw(32) << "node" << std::right << std::setw(12) << "q" << std::setw(12) << "x"

@@ -20,6 +20,8 @@
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_registry.hpp>
 
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -279,7 +281,7 @@ int runPlan(const Options& o, const CommonOptions& common, plugin::Config& confi
               {"wall_ms", st.wallMs},
               {"ms_per_attempt", st.msPerAttempt()},
               {"timed_out", st.timedOut}}}};
-        std::cout << out.dump(2) << '\n';
+        std::cout << jsonText(out) << '\n';
     }
     else
     {
@@ -349,11 +351,10 @@ int runEval(const Options& o, const CommonOptions& common, plugin::Config& confi
                          (o.setGiven ? "named '" + o.setName + "'"
                                      : "for robot type '" + s.robot->getType() + "' and end effector '" + o.eef + "'"));
     if (common.json)
-        std::cout << nlohmann::json{{"grasps", grasps},
+        std::cout << jsonText(nlohmann::json{{"grasps", grasps},
                                     {"mu", muOf(*s.quality)},
                                     {"quality_measure", s.quality->name()},
-                                    {"all_force_closure", allForceClosure}}
-                         .dump(2)
+                                    {"all_force_closure", allForceClosure}})
                   << '\n';
     return 0;
 }

@@ -13,6 +13,8 @@
 #include <simox/math/pose.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -80,7 +82,7 @@ int runIk(int argc, char** argv)
         else if (a == "--target")
         {
             for (int k = 0; k < 7; ++k)
-                target.push_back(parseFiniteNumber("--target", value(i, a)));
+                target.push_back(parseNumberOption("--target", value(i, a)));
         }
         else if (a.rfind("--", 0) == 0)
             throw UsageError("ik: unknown option '" + a + "'");
@@ -142,7 +144,7 @@ int runIk(int argc, char** argv)
         nlohmann::json q = nlohmann::json::array();
         for (Eigen::Index i = 0; i < result.q.size(); ++i)
             q.push_back(result.q[i]);
-        std::cout << nlohmann::json{{"success", result.success},
+        std::cout << jsonText(nlohmann::json{{"success", result.success},
                                     {"q", q},
                                     {"pos_error_mm", result.positionError},
                                     {"rot_error_rad", result.orientationError},
@@ -150,8 +152,7 @@ int runIk(int argc, char** argv)
                                     {"solver", solverName},
                                     {"iterations", result.iterations},
                                     {"attempts", result.attempts},
-                                    {"message", result.message}}
-                         .dump(2)
+                                    {"message", result.message}})
                   << '\n';
     }
     else

@@ -18,6 +18,8 @@
 
 #include <simox/model/robot_model.hpp>
 
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <iostream>
@@ -224,7 +226,7 @@ int runInfo(int argc, char** argv)
         break;
     }
     if (options.json)
-        std::cout << j.dump(2) << '\n';
+        std::cout << jsonText(j) << '\n';
     else
         printText(j);
     return 0;

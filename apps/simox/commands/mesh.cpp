@@ -7,6 +7,8 @@
 #include <simox/geometry/mesh_loader_set.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <iostream>
@@ -73,7 +75,7 @@ int runMesh(int argc, char** argv)
         out["warnings"] = nlohmann::json::array();
         for (const Warning& w : result.warnings)
             out["warnings"].push_back(w.toString());
-        std::cout << out.dump(2) << '\n';
+        std::cout << jsonText(out) << '\n';
         return 0;
     }
     std::cout << file.string() << '\n'

@@ -33,6 +33,8 @@
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/plugin/plugin_options.hpp>
 
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <charconv>
@@ -82,7 +84,7 @@ std::vector<double> parseValueList(const std::string& option, const std::string&
     std::stringstream stream(text);
     std::string item;
     while (std::getline(stream, item, ','))
-        values.push_back(parseFiniteNumber(option, item));
+        values.push_back(parseNumberOption(option, item));
     if (values.empty())
         throw UsageError(option + ": expected comma-separated values, got '" + text + "'");
     return values;
@@ -438,7 +440,7 @@ int runPlan(int argc, char** argv)
                            {"length_shortcut", lengthShortcut},
                            {"shortcut_ms", shortcutMs},
                            {"resolution", resolution}};
-        std::cout << out.dump(2) << '\n';
+        std::cout << jsonText(out) << '\n';
     }
     else
     {

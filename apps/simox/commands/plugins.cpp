@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 
@@ -117,7 +119,7 @@ int runPlugins(int argc, char** argv)
     const auto paths = plugin::pluginSearchPaths(config);
     const plugin::PluginRegistry registry = plugin::discoverPlugins(config);
     if (options.json)
-        std::cout << toJson(paths, registry, config).dump(2) << '\n';
+        std::cout << jsonText(toJson(paths, registry, config)) << '\n';
     else
         printText(paths, registry, config, std::cout);
     // The listing is printed first: it is what one needs to understand the error.

@@ -16,6 +16,8 @@
 #include <simox/workspace/workspace_file.hpp>
 #include <simox/workspace/workspace_fill.hpp>
 
+#include "json_output.hpp"
+
 #include <nlohmann/json.hpp>
 
 #if SIMOX_HAVE_MPI
@@ -394,7 +396,7 @@ int runBuild(CommonOptions& options)
     ws::saveWorkspace(map, out);
     const double rate = seconds > 0 ? double(result.posesAdded) / seconds : 0.0;
     if (options.json)
-        std::cout << nlohmann::json{{"file", out},
+        std::cout << jsonText(nlohmann::json{{"file", out},
                                     {"kind", manipulability ? "manipulability" : "reachability"},
                                     {"samples", result.posesAdded},
                                     {"cells", spec.numberOfCells()},
@@ -403,8 +405,7 @@ int runBuild(CommonOptions& options)
                                     {"threads", threadCount},
                                     {"ranks", ranks.size},
                                     {"seconds", seconds},
-                                    {"poses_per_s", rate}}
-                         .dump(2)
+                                    {"poses_per_s", rate}})
                   << '\n';
     else
         std::cout << "wrote " << out << ": " << result.posesAdded << " poses, " << map.filledCells() << " of "
@@ -467,7 +468,7 @@ int runQuery(const CommonOptions& options)
     p.translation() << pose[0], pose[1], pose[2];
     const int entry = map.entry(p);
     if (options.json)
-        std::cout << nlohmann::json{{"reachable", entry > 0}, {"entry", entry}}.dump(2) << '\n';
+        std::cout << jsonText(nlohmann::json{{"reachable", entry > 0}, {"entry", entry}}) << '\n';
     else
         std::cout << (entry > 0 ? "reachable" : "not reachable") << " (entry " << entry << ")\n";
     return 0;
@@ -498,10 +499,10 @@ int runInfoOf(const CommonOptions& options)
                            {"max_entry", map.maxEntry()},
                            {"version", std::to_string(version.major) + "." + std::to_string(version.minor)}};
     if (options.json)
-        std::cout << j.dump(2) << '\n';
+        std::cout << jsonText(j) << '\n';
     else
         for (const auto& [k, v] : j.items())
-            std::cout << k << ": " << v.dump() << '\n';
+            std::cout << k << ": " << jsonText(v, -1) << '\n';
     return 0;
 }
 

@@ -13,6 +13,7 @@
 #include <VirtualRobot/Visualization/SceneDrawing.h>
 #include <VirtualRobot/XML/SceneIO.h>
 
+#include <simox/core/input_file.hpp>
 #include <simox/io/scene_reader.hpp>
 #include <simox/physics/scene_world.hpp>
 #include <simox/physics/select_engine.hpp>
@@ -21,6 +22,8 @@
 #include <simox/visualization/camera.hpp>
 #include <simox/visualization/image.hpp>
 #include <simox/visualization/visualization_backend.hpp>
+
+#include "json_output.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -166,7 +169,7 @@ int runSimulate(int argc, char** argv)
         else if (a == "--seconds")
             seconds = parseNumberOption(a, value("a number of seconds"), NumberRange::nonNegative());
         else if (a == "--step-ms")
-            stepMs = parseFiniteNumber(a, value("milliseconds"));
+            stepMs = parseNumberOption(a, value("milliseconds"));
         else if (a == "--trajectory")
             trajectoryArg = value("a trajectory name or file");
         else if (a == "--frames")
@@ -212,9 +215,9 @@ int runSimulate(int argc, char** argv)
             robotName = scene.robots[chosen->robot].name;
         if (!chosen)
         {
-            if (!std::filesystem::is_regular_file(trajectoryArg))
+            if (const std::string why = whyNotARegularFile(trajectoryArg); !why.empty())
                 throw UsageError("simulate: --trajectory: no trajectory '" + trajectoryArg + "' in " + file +
-                                 " and no such file");
+                                 ", and " + trajectoryArg + ": " + why);
             other = io::loadScene(trajectoryArg, load);
             if (other.trajectories.empty())
                 throw UsageError("simulate: --trajectory: " + trajectoryArg + " has no <Trajectory>");
@@ -347,7 +350,7 @@ int runSimulate(int argc, char** argv)
                            {"wall_s", wallSeconds}};
         if (drawn)
             out["frames"] = frame;
-        std::cout << out.dump(2) << '\n';
+        std::cout << jsonText(out) << '\n';
         return 0;
     }
     std::cout << "engine " << engine->name() << ", " << std::fixed << std::setprecision(3) << sim->time()
