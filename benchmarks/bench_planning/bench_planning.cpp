@@ -2,7 +2,7 @@
 //                [--runs K] [--json]
 //                [--resolution R] [--dense-step S] [--time-limit S] [--queries N]
 //                [--shortcut-attempts N] [--no-baseline] [--validator discrete|clearance]
-//                [--min-clearance MM]
+//                [--min-clearance MM] [--per-query]
 //
 // The 50 start/goal pairs of DIR/queries.csv (default ../shared/bench/planning: the Panda in front
 // of a 5-board shelf) solved by each planner the registry finds (`birrt`, `rrt`, a plugin's;
@@ -11,14 +11,16 @@
 // limit (10 s) with a fixed seed per query and run. Validity: the engine's collision world (the
 // Panda's 9 boxes against the 5 shelf boxes, no self-collision, as the bench says) through a
 // RobotStateValidityChecker on the 7 arm joints; motions through the SpaceInformation's motion
-// validator at --resolution. Per planner: solved count, median / mean / p95 time (over every
+// validator at --resolution (default 0.005 x the joint box's diagonal, 0.065185 rad: the states
+// the baseline's setStateValidityCheckingResolution(0.005) checks). Per planner: solved count, median / mean / p95 time (over every
 // run, unsolved ones at the time they took), collision checks per solve, raw and shortcut
 // (shortcutPath, 100 attempts) path length in rad (sum of Euclidean joint distances), the
 // shortcut time; every returned and shortcut path re-checked here every --dense-step rad
 // (failures counted; must be 0). --validator clearance checks motions with the
 // ClearanceMotionValidator (distance queries of the collision world over RobotClearance's
 // lever-arm bounds; motions closer than --min-clearance, 1 mm, to the shelf are refused) instead
-// of the discrete one; the baseline keeps OMPL's.
+// of the discrete one; the baseline keeps OMPL's. --per-query prints each query's time, checks
+// and status on stderr.
 //
 // Baseline in the same run (with OMPL and FCL): OMPL's RRTConnect through og::SimpleSetup with
 // OMPL's DiscreteMotionValidator at setStateValidityCheckingResolution(0.005) (0.0652 rad, the
@@ -71,7 +73,11 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -222,6 +228,8 @@ struct Setup
     std::shared_ptr<const planning::StateSpace> space;
     std::shared_ptr<const planning::RobotStateValidityChecker> checker;
     std::shared_ptr<const planning::SpaceInformation> si;
+    /// The motion validator's resolution (rad).
+    double resolution = 0.0;
 };
 
 Setup makeSetup(const std::filesystem::path& problem, double resolution, bool certified,
@@ -246,6 +254,13 @@ Setup makeSetup(const std::filesystem::path& problem, double resolution, bool ce
     setup.checker = std::make_shared<planning::RobotStateValidityChecker>(setup.world, setup.arm,
                                                                           reference, pairs);
     setup.space = planning::jointStateSpace(model, setup.arm);
+    if (!(resolution > 0.0))
+    {
+        // OMPL's setStateValidityCheckingResolution(0.005): that fraction of the space's
+        // maximum extent (the diagonal of the joint box), exactly as the baseline's.
+        resolution = 0.005 * (setup.space->upper() - setup.space->lower()).norm();
+    }
+    setup.resolution = resolution;
     if (certified)
         setup.si = std::make_shared<planning::SpaceInformation>(
             setup.space, setup.checker,
@@ -267,7 +282,8 @@ struct Options
     std::vector<std::vector<std::string>> plannerParams;
     int runs = 1;
     bool json = false;
-    double resolution = 0.0652;
+    /// 0: 0.005 x the space's maximum extent (0.0652 rad), the baseline's rule.
+    double resolution = 0.0;
     double denseStep = 0.002;
     double timeLimit = 10.0;
     std::size_t queries = 0;
@@ -275,6 +291,8 @@ struct Options
     bool baseline = true;
     bool certified = false;
     double minClearance = 1.0;
+    /// One line per query on stderr: id, status, time, checks (--per-query).
+    bool perQuery = false;
 };
 
 std::uint64_t seedOf(const Query& query, int run)
@@ -330,6 +348,16 @@ std::vector<Outcome> runPlanner(const std::string& spec, const std::vector<std::
                 continue;
             }
             o.checks = static_cast<double>(result.stats.statesChecked);
+            if (options.perQuery)
+            {
+                // The states of the final re-check of the returned path (the rest: the search).
+                planning::CheckCounter recheck;
+                planning::firstInvalidSegment(*setup.si, result.path, setup.si->recheckResolution(),
+                                              &recheck);
+                std::cerr << "\n" << spec << " query " << query.id << ": " << o.ms << " ms, "
+                          << result.stats.statesChecked << " checks (" << recheck.states
+                          << " in the path's re-check), " << result.status.toString() << "\n";
+            }
             o.lengthRaw = planning::pathLength(*setup.space, result.path, false);
             planning::ShortcutOptions shortcut;
             shortcut.attempts = options.shortcutAttempts;
@@ -455,26 +483,35 @@ std::vector<Outcome> runBaseline(const Setup& setup, const std::vector<Query>& q
                 bounds.setHigh(static_cast<unsigned>(j), setup.space->upper()[j]);
             }
             space->setBounds(bounds);
-            og::SimpleSetup ss(space);
-            auto checker = std::make_shared<FclShelfChecker>(ss.getSpaceInformation(), setup);
-            ss.setStateValidityChecker(checker);
-            ss.getSpaceInformation()->setStateValidityCheckingResolution(0.005);
-            ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
+            // OMPL's objects made as SimpleSetup makes them, in the order the ompl plugin makes
+            // its own (space information, problem, planner; the simplifier after the solve), so
+            // that both draw the same random numbers: with the same seed they grow the same
+            // trees wherever their checks agree, and the two rows compare the layers, not two
+            // searches. (SimpleSetup makes its PathSimplifier, which takes a seed, first.)
+            auto si = std::make_shared<ob::SpaceInformation>(space);
+            auto checker = std::make_shared<FclShelfChecker>(si, setup);
+            si->setStateValidityChecker(checker);
+            si->setStateValidityCheckingResolution(0.005);
+            si->setup();
+            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
             ob::ScopedState<> start(space), goal(space);
             for (int j = 0; j < dof; ++j)
             {
                 start[static_cast<unsigned>(j)] = query.start[j];
                 goal[static_cast<unsigned>(j)] = query.goal[j];
             }
-            ss.setStartAndGoalStates(start, goal);
-            ss.setup();
+            pdef->setStartAndGoalStates(start, goal);
+            auto planner = std::make_shared<og::RRTConnect>(si);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
             // The two checkers must agree on the ends (both valid).
             validityDisagreements += (checker->isValid(start.get()) != setup.checker->isValid(query.start)) ? 1 : 0;
             validityDisagreements += (checker->isValid(goal.get()) != setup.checker->isValid(query.goal)) ? 1 : 0;
             checker->checks = 0;
             Outcome o;
             const Clock::time_point began = Clock::now();
-            const ob::PlannerStatus status = ss.solve(options.timeLimit);
+            const ob::PlannerStatus status =
+                planner->solve(ob::timedPlannerTerminationCondition(options.timeLimit));
             o.ms = nsSince(began) / 1e6;
             o.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
             if (!o.solved)
@@ -483,6 +520,9 @@ std::vector<Outcome> runBaseline(const Setup& setup, const std::vector<Query>& q
                 continue;
             }
             o.checks = static_cast<double>(checker->checks);
+            if (options.perQuery)
+                std::cerr << "\nOMPL RRTConnect + FCL query " << query.id << ": " << o.ms
+                          << " ms, " << checker->checks << " checks\n";
             auto toPath = [&](const og::PathGeometric& path)
             {
                 Path states;
@@ -496,12 +536,14 @@ std::vector<Outcome> runBaseline(const Setup& setup, const std::vector<Query>& q
                 }
                 return states;
             };
-            const Path raw = toPath(ss.getSolutionPath());
+            auto& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
+            const Path raw = toPath(solution);
             o.lengthRaw = planning::pathLength(*setup.space, raw, false);
+            // SimpleSetup::simplifySolution() with no time limit: simplifyMax.
             const Clock::time_point simplifyBegan = Clock::now();
-            ss.simplifySolution();
+            og::PathSimplifier(si, pdef->getGoal()).simplifyMax(solution);
             o.shortcutMs = nsSince(simplifyBegan) / 1e6;
-            const Path simplified = toPath(ss.getSolutionPath());
+            const Path simplified = toPath(solution);
             o.lengthShortcut = planning::pathLength(*setup.space, simplified, false);
             o.rawFailed = !denselyValid(*setup.space, *setup.checker, raw, options.denseStep);
             o.recheckFailed =
@@ -545,7 +587,7 @@ int main(int argc, char** argv)
                      "[--param KEY=VALUE]...]... "
                      "[--runs K] [--json] [--resolution R] [--dense-step S] [--time-limit S] "
                      "[--queries N] [--shortcut-attempts N] [--no-baseline] "
-                     "[--validator discrete|clearance] [--min-clearance MM]\n";
+                     "[--validator discrete|clearance] [--min-clearance MM] [--per-query]\n";
         return 2;
     };
     try
@@ -558,6 +600,8 @@ int main(int argc, char** argv)
                 options.json = true;
             else if (arg == "--no-baseline")
                 options.baseline = false;
+            else if (arg == "--per-query")
+                options.perQuery = true;
             else if (arg == "--problem" && hasValue)
                 options.problem = argv[++i];
             else if (arg == "--planner" && hasValue)
@@ -598,7 +642,7 @@ int main(int argc, char** argv)
     {
         return usage();
     }
-    if (options.runs < 1 || !(options.resolution > 0) || !(options.denseStep > 0) ||
+    if (options.runs < 1 || !(options.resolution >= 0) || !(options.denseStep > 0) ||
         !(options.timeLimit > 0) || !(options.minClearance > 0))
         return usage();
     if (options.planners.empty())
@@ -616,6 +660,7 @@ int main(int argc, char** argv)
         }
         const Setup setup = makeSetup(options.problem, options.resolution, options.certified,
                                       options.minClearance);
+        options.resolution = setup.resolution;
         std::vector<Query> queries =
             readQueries(options.problem / "queries.csv", static_cast<int>(setup.arm.size()));
         if (options.queries > 0 && queries.size() > options.queries)
@@ -652,7 +697,7 @@ int main(int argc, char** argv)
 #endif
         if (options.json)
         {
-            std::printf("{\n  \"problem\": \"%s\", \"resolution\": %.6g, \"dense_step\": %.6g, "
+            std::printf("{\n  \"problem\": \"%s\", \"resolution\": %.9g, \"dense_step\": %.6g, "
                         "\"time_limit_s\": %.6g, \"runs\": %d, \"shortcut_attempts\": %d,\n",
                         options.problem.string().c_str(), options.resolution, options.denseStep,
                         options.timeLimit, options.runs, options.shortcutAttempts);

@@ -97,6 +97,53 @@ TEST(DiscreteMotionValidator, AShortMotionChecksOnlyItsEndAndALongOneStartsInThe
     EXPECT_NEAR(checked[3][0], 1.6, 1e-12);
 }
 
+TEST(DiscreteMotionValidator, SplitsAMotionIntoCeilLengthOverResolutionPartsCheckedCoarseToFine)
+{
+    // Length 0.55 at 0.1: ceil(5.5) = 6 equal parts (Simox's bisection would make 8). The end,
+    // then the index range 1..5 bisected breadth first: 3, then 1 and 4, then 2 and 5 (OMPL's
+    // DiscreteMotionValidator's states and order).
+    std::vector<State> checked;
+    auto space = std::make_shared<simox::planning::StateSpace>(Eigen::Vector2d(0, 0),
+                                                               Eigen::Vector2d(10, 10));
+    auto recorder = std::make_shared<simox::planning::FunctionValidityChecker>(
+        [&](const State& s)
+        {
+            checked.push_back(s);
+            return true;
+        });
+    const simox::planning::DiscreteMotionValidator validator(space, recorder, 0.1);
+    EXPECT_EQ(validator.segments(0.55), 6);
+    EXPECT_EQ(validator.segments(0.10005), 1); // within 1.001 x the resolution: only the end
+    EXPECT_EQ(validator.segments(0.1002), 2);
+    EXPECT_EQ(validator.segments(0.8), 8);
+    CheckCounter counter;
+    EXPECT_TRUE(validator.checkMotion(Eigen::Vector2d(1, 1), Eigen::Vector2d(1.55, 1), &counter));
+    EXPECT_EQ(counter.states, 6u);
+    ASSERT_EQ(checked.size(), 6u);
+    const double expected[] = {6, 3, 1, 4, 2, 5};
+    for (std::size_t i = 0; i < 6; ++i)
+    {
+        EXPECT_NEAR(checked[i][0], 1.0 + 0.55 * expected[i] / 6.0, 1e-12) << "check " << i;
+        EXPECT_DOUBLE_EQ(checked[i][1], 1.0);
+    }
+    // Sorted, the checked states and the start are never more than the resolution apart.
+    std::vector<double> xs{1.0};
+    for (const State& s : checked)
+        xs.push_back(s[0]);
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+        EXPECT_LE(xs[i + 1] - xs[i], 0.1);
+
+    // The first invalid state ends the check: a wall at x in [1.27, 1.29] holds only the state
+    // 3 / 6 (x = 1.275), the second one checked.
+    auto wall = std::make_shared<simox::planning::FunctionValidityChecker>(
+        [](const State& s) { return s[0] < 1.27 || s[0] > 1.29; });
+    const simox::planning::DiscreteMotionValidator walled(space, wall, 0.1);
+    CheckCounter stopped;
+    EXPECT_FALSE(walled.checkMotion(Eigen::Vector2d(1, 1), Eigen::Vector2d(1.55, 1), &stopped));
+    EXPECT_EQ(stopped.states, 2u);
+}
+
 TEST(DiscreteMotionValidator, WalksUpToTheFirstInvalidState)
 {
     const auto si = simox::test::mazeSpace(0.1);
@@ -172,12 +219,12 @@ TEST(ClearanceMotionValidator, CoversAFreeMotionWithFewBalls)
     EXPECT_TRUE(si->checkMotion(Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 9), &counter));
     EXPECT_EQ(counter.states, 4u);
     EXPECT_EQ(clearance->queries, 3u);
-    // The discrete validator at the same resolution checks 256 states (8 / 0.05 = 160 steps,
-    // split as Simox does into 2^8 parts).
+    // The discrete validator at the same resolution checks 160 states (8 / 0.05 = 160 equal
+    // parts: the end and 159 between).
     CheckCounter discrete;
     EXPECT_TRUE(simox::test::mazeSpace(0.05)->checkMotion(Eigen::Vector2d(1, 1),
                                                           Eigen::Vector2d(1, 9), &discrete));
-    EXPECT_EQ(discrete.states, 256u);
+    EXPECT_EQ(discrete.states, 160u);
 }
 
 TEST(ClearanceMotionValidator, WalksToTheEdgeOfTheLastBallBeforeTheWall)

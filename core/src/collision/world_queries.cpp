@@ -39,8 +39,14 @@ bool sweepPays(const PairSet& pairs)
 
 bool boxesOverlap(const WorldScratch& s, BodyIndex a, BodyIndex b)
 {
-    return (s.boxMin[a].array() <= s.boxMax[b].array()).all() &&
-           (s.boxMin[b].array() <= s.boxMax[a].array()).all();
+    // Axis by axis, stopping at the first separating one (most pairs of a query are apart on
+    // the first or second axis; the array form compared all six bounds every time).
+    const double* minA = s.boxMin[a].data();
+    const double* maxA = s.boxMax[a].data();
+    const double* minB = s.boxMin[b].data();
+    const double* maxB = s.boxMax[b].data();
+    return minA[0] <= maxB[0] && minB[0] <= maxA[0] && minA[1] <= maxB[1] &&
+           minB[1] <= maxA[1] && minA[2] <= maxB[2] && minB[2] <= maxA[2];
 }
 
 double boxGap(const WorldScratch& s, BodyIndex a, BodyIndex b)

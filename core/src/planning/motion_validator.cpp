@@ -2,6 +2,9 @@
 
 #include <simox/core/exception.hpp>
 
+#include "bisection_order.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -28,30 +31,32 @@ bool DiscreteMotionValidator::valid(const State& state, CheckCounter* counter) c
     return checker_->isValid(state);
 }
 
+long DiscreteMotionValidator::segments(double length) const
+{
+    if (length <= 1.001 * resolution_)
+        return 1;
+    return std::max(2L, static_cast<long>(std::ceil(length / resolution_ - 1e-9)));
+}
+
 bool DiscreteMotionValidator::checkMotion(const State& from, const State& to,
                                           CheckCounter* counter) const
 {
     if (!valid(to, counter))
         return false;
-    const double length = space_->distance(from, to);
-    if (length <= 1.001 * resolution_)
+    const long parts = segments(space_->distance(from, to));
+    if (parts <= 1)
         return true;
-    // Segments of 2^depth equal parts: at each depth the odd multiples of 1/2^depth are new.
-    // Checking depth by depth is the bisection order without a recursion stack.
-    const int depth = static_cast<int>(std::ceil(std::log2(length / resolution_) - 1e-9));
+    // The states k / parts, k = 1 .. parts - 1, coarse to fine: the middle of the index range
+    // first, then the middles of its halves, breadth first.
     State between(from.size());
-    for (int level = 1; level <= depth; ++level)
-    {
-        const long parts = 1L << level;
-        for (long k = 1; k < parts; k += 2)
+    return detail::visitInBisectionOrder(
+        parts,
+        [&](long k)
         {
             space_->interpolate(from, to, static_cast<double>(k) / static_cast<double>(parts),
                                 between);
-            if (!valid(between, counter))
-                return false;
-        }
-    }
-    return true;
+            return valid(between, counter);
+        });
 }
 
 MotionProgress DiscreteMotionValidator::walkMotion(const State& from, const State& to,

@@ -2,6 +2,8 @@
 
 #include <simox/core/exception.hpp>
 
+#include "bisection_order.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -66,13 +68,16 @@ std::optional<std::size_t> firstInvalidSegment(const SpaceInformation& si, const
         const double length = si.space().distance(path[i], path[i + 1]);
         // The same pieces as densifyPath(path, step): its states are the ones checked here.
         const long steps = std::max(1L, static_cast<long>(std::ceil(length / step - 1e-9)));
-        for (long k = i == 0 ? 0 : 1; k <= steps; ++k)
+        auto valid = [&](long k)
         {
             si.space().interpolate(path[i], path[i + 1],
                                    static_cast<double>(k) / static_cast<double>(steps), between);
-            if (!si.isValid(between, counter))
-                return i;
-        }
+            return si.isValid(between, counter);
+        };
+        // The first state, the last, then the ones between coarse to fine: a segment through
+        // an obstacle fails after a few checks instead of a walk up to it.
+        if ((i == 0 && !valid(0)) || !valid(steps) || !detail::visitInBisectionOrder(steps, valid))
+            return i;
     }
     return std::nullopt;
 }

@@ -2,6 +2,8 @@
 
 #include <simox/planning/path.hpp>
 
+#include "bisection_order.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -137,20 +139,20 @@ namespace
 {
 
 /// Whether segment `from` -> `to` passes at `step`: the states firstInvalidSegment() checks on
-/// it (k / steps of the way for k = 1 .. steps, and k = 0 too when `withStart`), in that order.
+/// it (k / steps of the way for k = 1 .. steps, and k = 0 too when `withStart`), in its order
+/// (the ends, then coarse to fine).
 bool segmentValid(const SpaceInformation& si, const State& from, const State& to, double step,
                   bool withStart, CheckCounter* counter, State& between)
 {
     const double length = si.space().distance(from, to);
     const long steps = std::max(1L, static_cast<long>(std::ceil(length / step - 1e-9)));
-    for (long k = withStart ? 0 : 1; k <= steps; ++k)
+    auto valid = [&](long k)
     {
         si.space().interpolate(from, to, static_cast<double>(k) / static_cast<double>(steps),
                                between);
-        if (!si.isValid(between, counter))
-            return false;
-    }
-    return true;
+        return si.isValid(between, counter);
+    };
+    return (!withStart || valid(0)) && valid(steps) && detail::visitInBisectionOrder(steps, valid);
 }
 
 } // namespace

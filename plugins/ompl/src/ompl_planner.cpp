@@ -151,6 +151,8 @@ class SimoxStateSpace final : public ob::RealVectorStateSpace
             bounds.setHigh(static_cast<unsigned int>(i), space_->upper()[i]);
         }
         setBounds(bounds);
+        for (int i = 0; i < n_; ++i)
+            squaredWeights_.push_back(space_->weights()[i] * space_->weights()[i]);
     }
 
     void registerProjections() override
@@ -176,6 +178,20 @@ class SimoxStateSpace final : public ob::RealVectorStateSpace
 
     double distance(const ob::State* a, const ob::State* b) const override
     {
+        if (!space_->anyWraps())
+        {
+            // StateSpace::distance's arithmetic on OMPL's values directly: OMPL's nearest
+            // neighbours call this most of all (no copies, no thread-local lookup).
+            const double* x = a->as<OmplState>()->values;
+            const double* y = b->as<OmplState>()->values;
+            double sum = 0.0;
+            for (int i = 0; i < n_; ++i)
+            {
+                const double d = y[i] - x[i];
+                sum += squaredWeights_[static_cast<std::size_t>(i)] * d * d;
+            }
+            return std::sqrt(sum);
+        }
         Scratch& s = scratch(n_);
         toSimox(a, s.a);
         toSimox(b, s.b);
@@ -185,6 +201,16 @@ class SimoxStateSpace final : public ob::RealVectorStateSpace
     void interpolate(const ob::State* from, const ob::State* to, double t,
                      ob::State* state) const override
     {
+        if (!space_->anyWraps())
+        {
+            // StateSpace::interpolate's arithmetic for dimensions that do not wrap.
+            const double* x = from->as<OmplState>()->values;
+            const double* y = to->as<OmplState>()->values;
+            double* out = state->as<OmplState>()->values;
+            for (int i = 0; i < n_; ++i)
+                out[i] = x[i] + t * (y[i] - x[i]);
+            return;
+        }
         Scratch& s = scratch(n_);
         toSimox(from, s.a);
         toSimox(to, s.b);
@@ -209,6 +235,7 @@ class SimoxStateSpace final : public ob::RealVectorStateSpace
   private:
     std::shared_ptr<const SimoxSpace> space_;
     int n_;
+    std::vector<double> squaredWeights_;
 };
 
 /// What the adapters count: OMPL may call them from a second thread (PRM), so atomically; added
@@ -261,7 +288,7 @@ class MotionAdapter final : public ob::MotionValidator
         if (refused(s.a, s.b))
             return count(false);
         CheckCounter counter;
-        const bool valid = si_->checkMotion(s.a, s.b, &counter);
+        const bool valid = si_->checkMotion(s.a, s.b, &counter) && passesRecheck(s.a, s.b, counter);
         counts_->states += counter.states;
         return count(valid);
     }
@@ -280,7 +307,15 @@ class MotionAdapter final : public ob::MotionValidator
             return count(false);
         }
         CheckCounter counter;
-        const MotionProgress progress = si_->walkMotion(s.a, s.b, &counter);
+        MotionProgress progress = si_->walkMotion(s.a, s.b, &counter);
+        if (progress.reachedEnd && !passesRecheck(s.a, s.b, counter))
+        {
+            // Strict: the walk reached the end but a re-check state fails; nothing of the
+            // motion is kept.
+            progress.reachedEnd = false;
+            progress.lastValid = s.a;
+            progress.fraction = 0.0;
+        }
         counts_->states += counter.states;
         if (!progress.reachedEnd)
         {
@@ -294,7 +329,18 @@ class MotionAdapter final : public ob::MotionValidator
     /// Only between solve attempts (no planner thread runs then).
     void refuse(const SimoxState& from, const SimoxState& to) { refused_.emplace_back(from, to); }
 
+    /// Strict: a motion is valid only if it also passes the final re-check's states (a quarter
+    /// of the resolution), for OMPL's PathSimplifier, so that each shortcut it takes passes the
+    /// re-check its path must pass (else one grazing shortcut would discard the whole
+    /// simplification). Only between solve attempts.
+    void setStrict(bool strict) { strict_ = strict; }
+
   private:
+    bool passesRecheck(const SimoxState& from, const SimoxState& to, CheckCounter& counter) const
+    {
+        return !strict_ ||
+               !firstInvalidSegment(*si_, {from, to}, si_->recheckResolution(), &counter);
+    }
     bool count(bool valid) const
     {
         if (valid)
@@ -314,6 +360,7 @@ class MotionAdapter final : public ob::MotionValidator
     SpaceInformationPtr si_;
     std::shared_ptr<Counts> counts_;
     std::vector<std::pair<SimoxState, SimoxState>> refused_;
+    bool strict_ = false;
 };
 
 /// A simox goal's own test and distance, for OMPL.
@@ -841,7 +888,9 @@ PlannerResult OmplPlanner::doSolve(const ProblemDefinition& problem, Termination
             {
                 og::PathSimplifier simplifier(osi, pdef->getGoal());
                 og::PathGeometric shorter(*found);
+                motion->setStrict(true);
                 simplifier.simplify(shorter, ptc);
+                motion->setStrict(false);
                 std::vector<State> simplified = toPath(shorter, n);
                 if (!simplified.empty())
                 {

@@ -44,8 +44,11 @@ class SIMOX_CORE_EXPORT MotionValidator
 };
 
 /// Checks states at most `resolution` apart, as Simox's CSpaceSampled: a motion no longer than
-/// 1.001 x resolution checks only its end; a longer one checks its end first, then midpoints by
-/// bisection (coarse to fine, so an obstacle in the middle is found after a few checks).
+/// 1.001 x resolution checks only its end; a longer one of length L checks its end first, then
+/// the states k / n of the way (n = ceil(L / resolution), k = 1 .. n - 1) in bisection order
+/// (the middle, then the middles of the halves, coarse to fine, so an obstacle in the middle is
+/// found after a few checks). Simox bisects down to 2^k parts, up to twice the states for the
+/// same spacing; these are OMPL's DiscreteMotionValidator's states (docs/planning.md).
 /// walkMotion steps from `from` in steps of `resolution` (the first invalid step is wanted, so
 /// it walks in order).
 class SIMOX_CORE_EXPORT DiscreteMotionValidator final : public MotionValidator
@@ -59,6 +62,9 @@ class SIMOX_CORE_EXPORT DiscreteMotionValidator final : public MotionValidator
     MotionProgress walkMotion(const State& from, const State& to,
                               CheckCounter* counter) const override;
     double resolution() const override { return resolution_; }
+
+    /// The equal parts checkMotion splits a motion of `length` into (1: only its end).
+    long segments(double length) const;
 
   private:
     bool valid(const State& state, CheckCounter* counter) const;

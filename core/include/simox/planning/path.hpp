@@ -26,7 +26,9 @@ SIMOX_CORE_EXPORT State pathStateAt(const StateSpace& space, const Path& path, d
 
 /// The first segment (index of its first state) on which a state checked every `step` is
 /// invalid; nothing when the whole path is valid. The states checked are those of
-/// densifyPath(path, step), with si.isValid.
+/// densifyPath(path, step), with si.isValid; segment by segment, each one's ends first, then the
+/// states between coarse to fine (bisection order), so a segment through an obstacle fails after
+/// a few checks.
 SIMOX_CORE_EXPORT std::optional<std::size_t> firstInvalidSegment(const SpaceInformation& si,
                                                                  const Path& path, double step,
                                                                  CheckCounter* counter = nullptr);
