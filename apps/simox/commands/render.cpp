@@ -19,12 +19,16 @@
 #include <VirtualRobot/XML/ObjectIO.h>
 #include <VirtualRobot/XML/RobotIO.h>
 #include <VirtualRobot/XML/SceneIO.h>
+#include <VirtualRobot/Workspace/Reachability.h>
+#include <VirtualRobot/Workspace/WorkspaceGrid.h>
 
 #include <simox/model/kinematics.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 #include <simox/visualization/camera.hpp>
 #include <simox/visualization/image.hpp>
 #include <simox/visualization/planning_drawing.hpp>
+#include <simox/visualization/workspace_drawing.hpp>
+#include <simox/workspace/workspace_file.hpp>
 #include <VirtualRobot/Visualization/SceneDrawing.h>
 #include <simox/visualization/visualization_backend.hpp>
 
@@ -43,6 +47,8 @@ constexpr const char* kHelp = R"(usage: simox render FILE -o OUT.png [--set NODE
                     [--frames] [--data-path DIR] [--config FILE]
                     [--trajectory NAME [--ghosts N] [--tcp NODE]]
                     [--grasps SET|all [--eef ROBOT.xml:EEF [--hands N] [--contacts [--mu MU]]]]
+                    [--reach MAP.bin [--reach-cut x|y|z=MM] [--reach-min-entry N]
+                                     [--placement OBJECT.xml[:SET] [--object-at X Y Z]]]
 
 Draws a robot, object, obstacle or scene file offscreen (no window, no X server needed with the
 osg backend) and writes a PNG (atomically). --set gives joint values (radians or mm; for a scene,
@@ -59,6 +65,14 @@ point). --tcp: the traced node (default: the node set's TCP, else its last node)
 its sets). --eef: the end effector EEF of robot ROBOT.xml drawn at the first N grasps (--hands,
 default 3) in their preshapes; --contacts: the hand closed at each of them on the object, the
 contacts as red spheres and their friction cones (half-angle atan MU, default 0.35) in orange.
+--reach (a robot or scene file): the workspace map MAP.bin (simox reach build) over the robot of
+its robot type, at the map's base node: every position whose orientation cells hold entries as a
+translucent voxel, coloured blue (low) to red (the highest sum of entries over the orientations).
+--reach-cut: only the layer of cells through x, y or z = MM (in the map's base frame), opaque.
+--reach-min-entry: ignore orientation cells with entries below N (1-255, default 1).
+--placement: the base-placement grid of the map for the grasps of OBJECT.xml (its grasp set SET,
+or all of its sets), the object at its file's pose or moved to --object-at (world mm): the
+candidate positions of the robot's root as a heat map on the robot's floor (instead of voxels).
 )";
 
 /// --ghosts, --hands: a count in [0, 100].
@@ -182,6 +196,104 @@ void addGrasps(visualization::DrawList& content, const VirtualRobot::Manipulatio
         }
 }
 
+/// What --reach and its options ask for.
+struct ReachRequest
+{
+    std::string map;
+    std::string cut; ///< "z=150"; "" -> voxels
+    int minEntry = 1;
+    std::string placement; ///< OBJECT.xml[:SET]
+    std::vector<double> objectAt;
+};
+
+/// The map over the robot of its type among `robots` (a cut, the voxels, or the base-placement
+/// heat map of a grasp set). Errors name the map file.
+void addReach(visualization::DrawList& content, const std::vector<VirtualRobot::RobotPtr>& robots,
+              const std::string& file, const ReachRequest& request, const visualization::DrawOptions& drawOptions)
+{
+    if (robots.empty())
+        throw UsageError("render: --reach needs a robot or scene file (" + file + " has no robot)");
+    const workspace::WorkspaceMap map = workspace::loadWorkspace(request.map);
+    const std::string& type = map.info().robotType;
+    VirtualRobot::RobotPtr robot;
+    std::string types;
+    for (const VirtualRobot::RobotPtr& r : robots)
+    {
+        if (!robot && r->getType() == type)
+            robot = r;
+        types += (types.empty() ? "'" : ", '") + r->getType() + "'";
+    }
+    if (!robot)
+        throw UsageError(request.map + ": the map is of robot type '" + type + "', " + file + " has robot type " + types);
+    Pose base = Pose::Identity();
+    if (!map.info().base.empty())
+    {
+        const VirtualRobot::RobotNodePtr node = robot->getRobotNode(map.info().base);
+        if (!node)
+            throw UsageError(request.map + ": the map's base node '" + map.info().base + "' is not a node of robot " +
+                             robot->getName());
+        base = math::fromMatrix4f(node->getGlobalPose());
+    }
+    visualization::WorkspaceStyle style;
+    style.minEntry = request.minEntry;
+    if (!request.placement.empty())
+    {
+        std::string objectFile = request.placement, setName;
+        const auto colon = objectFile.rfind(':');
+        if (colon != std::string::npos && colon > 0 && colon + 1 < objectFile.size() &&
+            objectFile.find('/', colon) == std::string::npos)
+        {
+            setName = objectFile.substr(colon + 1);
+            objectFile = objectFile.substr(0, colon);
+        }
+        const VirtualRobot::ManipulationObjectPtr object = VirtualRobot::ObjectIO::loadManipulationObject(objectFile);
+        if (request.objectAt.size() == 3)
+        {
+            Eigen::Matrix4f pose = object->getGlobalPose();
+            for (int k = 0; k < 3; ++k)
+                pose(k, 3) = static_cast<float>(request.objectAt[static_cast<std::size_t>(k)]);
+            object->setGlobalPose(pose);
+        }
+        std::vector<VirtualRobot::GraspSetPtr> sets;
+        for (const VirtualRobot::GraspSetPtr& set : object->getGraspSets())
+            if (setName.empty() || set->getName() == setName)
+                sets.push_back(set);
+        if (sets.empty())
+            throw UsageError("render: --placement: object '" + object->getName() + "' (" + objectFile +
+                             ") has no grasp set" + (setName.empty() ? std::string() : " '" + setName + "'"));
+        const auto reach = std::make_shared<VirtualRobot::Reachability>(robot);
+        reach->load(request.map);
+        Eigen::Vector3f minBB, maxBB;
+        reach->getWorkspaceExtends(minBB, maxBB);
+        VirtualRobot::WorkspaceGrid grid(minBB.x(), maxBB.x(), minBB.y(), maxBB.y(),
+                                         reach->getDiscretizeParameterTranslation());
+        const Eigen::Matrix4f objectPose = object->getGlobalPose();
+        grid.setGridPosition(objectPose(0, 3), objectPose(1, 3));
+        for (const VirtualRobot::GraspSetPtr& set : sets)
+            for (const VirtualRobot::GraspPtr& grasp : set->getGrasps())
+                grid.fillGridData(reach, object, grasp, robot->getRootNode());
+        visualization::addSceneObject(content, *object, drawOptions);
+        const visualization::WorkspaceDrawing d = visualization::addWorkspaceGridHeatMap(
+            content, grid.grid(), static_cast<double>(robot->getGlobalPose()(2, 3)) + 1.0, style);
+        std::cout << "base placement: " << d.cells << " candidate cells, best entry " << d.maxValue << "\n";
+        return;
+    }
+    if (!request.cut.empty())
+    {
+        const std::string& c = request.cut;
+        if (c.size() < 3 || c[1] != '=' || (c[0] != 'x' && c[0] != 'y' && c[0] != 'z'))
+            throw UsageError("render: --reach-cut expects x=MM, y=MM or z=MM, got '" + c + "'");
+        const double at = parseNumberOption("--reach-cut", c.substr(2));
+        const visualization::WorkspaceDrawing d =
+            visualization::addReachabilityCut(content, map, base, c[0] - 'x', at, style);
+        std::cout << "reachability cut " << c << ": " << d.cells << " cells\n";
+        return;
+    }
+    style.alpha = 0.5f;
+    const visualization::WorkspaceDrawing d = visualization::addReachabilityVoxels(content, map, base, style);
+    std::cout << "reachability: " << d.cells << " voxels\n";
+}
+
 /// Sets `node` = `value` on the first of `robots` that has a joint of that name.
 void applyAssignment(const std::vector<VirtualRobot::RobotPtr>& robots, const std::string& node, double value)
 {
@@ -225,6 +337,7 @@ int runRender(int argc, char** argv)
     std::size_t hands = 3;
     bool withContacts = false;
     double mu = 0.35;
+    ReachRequest reachRequest;
     const std::vector<std::string>& rest = options.rest;
     for (std::size_t i = 0; i < rest.size(); ++i)
     {
@@ -266,6 +379,24 @@ int runRender(int argc, char** argv)
         {
             mu = parseNumberOption(a, value("a friction coefficient"), NumberRange::nonNegative());
         }
+        else if (a == "--reach")
+            reachRequest.map = value("a workspace map file");
+        else if (a == "--reach-cut")
+            reachRequest.cut = value("x=MM, y=MM or z=MM");
+        else if (a == "--reach-min-entry")
+            reachRequest.minEntry = parseIntegerOption<int>(a, value("an entry"), 1, 255);
+        else if (a == "--placement")
+            reachRequest.placement = value("OBJECT.xml[:SET]");
+        else if (a == "--object-at")
+        {
+            reachRequest.objectAt.clear();
+            for (int k = 0; k < 3; ++k)
+            {
+                if (i + 1 >= rest.size())
+                    throw UsageError("render: --object-at needs 3 numbers (X Y Z)");
+                reachRequest.objectAt.push_back(parseNumberOption(a, rest[++i]));
+            }
+        }
         else if (a == "-o" || a == "--output")
             output = value("a file name");
         else if (a == "--camera")
@@ -274,7 +405,7 @@ int runRender(int argc, char** argv)
             {
                 if (i + 1 >= rest.size())
                     throw UsageError("render: --camera needs 6 numbers (EX EY EZ CX CY CZ)");
-                camera.push_back(parseFiniteNumber(a, rest[++i]));
+                camera.push_back(parseNumberOption(a, rest[++i]));
             }
         }
         else if (a.rfind("-", 0) == 0)
@@ -329,6 +460,14 @@ int runRender(int argc, char** argv)
     else
         for (const VirtualRobot::RobotPtr& robot : robots)
             visualization::addRobot(content, *robot, drawOptions);
+    if (reachRequest.map.empty() && (!reachRequest.cut.empty() || reachRequest.minEntry != 1 || !reachRequest.placement.empty()))
+        throw UsageError("render: --reach-cut, --reach-min-entry and --placement go with --reach MAP.bin");
+    if (!reachRequest.objectAt.empty() && reachRequest.placement.empty())
+        throw UsageError("render: --object-at goes with --placement");
+    if (!reachRequest.placement.empty() && !reachRequest.cut.empty())
+        throw UsageError("render: --placement draws the base-placement grid; it does not go with --reach-cut");
+    if (!reachRequest.map.empty())
+        addReach(content, robots, file, reachRequest, drawOptions);
     if (content.empty())
         throw UsageError("render: " + file + " has nothing to draw in this mode");
 

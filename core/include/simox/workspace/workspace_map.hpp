@@ -68,7 +68,8 @@ struct SIMOX_CORE_EXPORT WorkspaceGridSpec
     }
     std::uint64_t numberOfCells() const { return numberOfXyzCells() * orientationBlockSize(); }
 
-    /// The voxel of x (Simox's index rule with its two clamps); false when x lies outside.
+    /// The voxel of x (Simox's index rule with its two clamps, see VoxelIndexer); false when x
+    /// lies outside.
     bool voxelOf(const Vector6f& x, Voxel& v) const;
     /// The centre of a voxel: min + (i + 1/2) * (max - min) / n (see docs/workspace.md).
     Vector6f cellCentre(const Voxel& v) const;
@@ -83,6 +84,44 @@ struct SIMOX_CORE_EXPORT WorkspaceGridSpec
                std::uint64_t(v[5]);
     }
     bool operator==(const WorkspaceGridSpec& o) const;
+};
+
+/// Simox's index rule with the divisions done once: p_k = (x_k - min_k) * (n_k / (max_k - min_k))
+/// (float), valid when -1.5 < p_k < n_k + 0.5, index clamp((int)p_k, 0, n_k - 1) (Simox's two
+/// clamps: p in (-1.5, 0) is cell 0, p in [n, n + 0.5) is cell n - 1). NaN and infinities are
+/// outside. WorkspaceGridSpec::voxelOf, the fills and the queries all index through this.
+struct SIMOX_CORE_EXPORT VoxelIndexer
+{
+    std::array<float, 6> min{}, scale{}, upper{};
+    std::array<int, 6> n{};
+    Voxel stride{}; ///< xyz index = sum v_k stride_k (k < 3); orientation index likewise (k >= 3)
+
+    VoxelIndexer() = default;
+    explicit VoxelIndexer(const WorkspaceGridSpec& spec);
+
+    bool voxelOf(const Vector6f& x, Voxel& v) const
+    {
+        bool inside = true;
+        for (std::size_t k = 0; k < 6; ++k)
+        {
+            const float p = (x[k] - min[k]) * scale[k];
+            inside &= (p > -1.5f) & (p < upper[k]);
+            // Clamped before the conversion so that NaN or a huge p never reaches the int cast.
+            const float c = p > 0.0f ? (p < float(n[k] - 1) ? p : float(n[k] - 1)) : 0.0f;
+            v[k] = static_cast<int>(c);
+        }
+        return inside;
+    }
+    std::uint64_t xyzIndex(const Voxel& v) const
+    {
+        return std::uint64_t(v[0]) * std::uint64_t(stride[0]) + std::uint64_t(v[1]) * std::uint64_t(stride[1]) +
+               std::uint64_t(v[2]);
+    }
+    std::uint64_t orientationIndex(const Voxel& v) const
+    {
+        return std::uint64_t(v[3]) * std::uint64_t(stride[3]) + std::uint64_t(v[4]) * std::uint64_t(stride[4]) +
+               std::uint64_t(v[5]);
+    }
 };
 
 /// What the map was built from and how (the header of Simox's file).
@@ -163,6 +202,7 @@ class SIMOX_CORE_EXPORT WorkspaceMap
 
   private:
     WorkspaceGridSpec spec_;
+    VoxelIndexer indexer_;
     WorkspaceInfo info_;
     std::vector<std::unique_ptr<std::uint8_t[]>> blocks_;
 };
@@ -183,6 +223,9 @@ class SIMOX_CORE_EXPORT CountGrid
     const std::uint32_t* block(std::uint64_t xyz) const { return blocks_[xyz].get(); }
     /// this += other (same spec, checked).
     void merge(const CountGrid& other);
+    /// The same for the (x,y,z) cells [begin, end) only: threads may merge disjoint ranges of
+    /// one grid at once.
+    void merge(const CountGrid& other, std::uint64_t begin, std::uint64_t end);
     std::uint64_t numberOfXyzCells() const { return blocks_.size(); }
 
   private:
