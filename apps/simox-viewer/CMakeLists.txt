@@ -22,6 +22,9 @@ add_library(simox-viewer-ui STATIC
   planning_panel.cpp
   grasp_planning_session.cpp
   grasp_planning_panel.cpp
+  background_task.cpp
+  reachability_session.cpp
+  reachability_panel.cpp
   main_window.cpp
   screenshot_run.cpp)
 set_target_properties(simox-viewer-ui PROPERTIES AUTOMOC ON)

@@ -110,7 +110,7 @@ GraspPlanningPanel::GraspPlanningPanel(QWidget* parent) : QWidget(parent)
             [this]
             {
                 if (isPlanning())
-                    cancel_ = true; // the button says Stop while planning
+                    task_.requestCancel(); // the button says Stop while planning
                 else
                     startPlan();
             });
@@ -126,11 +126,7 @@ GraspPlanningPanel::~GraspPlanningPanel()
 
 void GraspPlanningPanel::stopWorker()
 {
-    if (!worker_.joinable())
-        return;
-    cancel_ = true;
-    worker_.join();
-    cancel_ = false;
+    task_.stop();
 }
 
 void GraspPlanningPanel::setConfig(const plugin::Config& config)
@@ -282,15 +278,11 @@ bool GraspPlanningPanel::startPlan()
     }
     session_->clearGrasps();
     showStatus(QString("Planning %1 grasps (at most %2 s)...").arg(settings.count).arg(settings.timeLimitSeconds));
-    cancel_ = false;
     GraspPlanningSession* session = session_.get();
     const model::RobotData start = session->robot()->data();
-    worker_ = std::thread(
-        [this, session, settings, start]
-        {
-            outcome_ = session->plan(settings, start, &cancel_);
-            QMetaObject::invokeMethod(this, [this] { planFinished(); }, Qt::QueuedConnection);
-        });
+    task_.start(
+        this, [this, session, settings, start] { outcome_ = session->plan(settings, start, task_.cancelFlag()); },
+        [this] { planFinished(); });
     syncEnabled();
     return true;
 }
@@ -302,10 +294,8 @@ void GraspPlanningPanel::waitForPlan()
 
 void GraspPlanningPanel::planFinished()
 {
-    if (!worker_.joinable())
+    if (!task_.join())
         return;
-    worker_.join();
-    cancel_ = false;
     showStatus(QString::fromStdString(outcome_.summary()));
     syncEnabled();
     if (session_ && !session_->grasps().empty())

@@ -7,6 +7,8 @@
 
 #include "grasp_planning_session.hpp"
 
+#include "background_task.hpp"
+
 #include <simox/plugin/config.hpp>
 #include <simox/visualization/draw_list.hpp>
 
@@ -49,7 +51,7 @@ class GraspPlanningPanel : public QWidget
     /// The session of the chosen end effector and object; null when there is none (the status
     /// says why).
     GraspPlanningSession* session() { return session_.get(); }
-    bool isPlanning() const { return worker_.joinable(); }
+    bool isPlanning() const { return task_.running(); }
     /// Sets the count, time limit and seed as the spin boxes do.
     void setPlanSettings(int count, double timeLimitSeconds, int seed);
     /// Starts the plan as the Plan button does; false (status says why) when it cannot start.
@@ -91,8 +93,7 @@ class GraspPlanningPanel : public QWidget
     QString status_;
     int shown_ = -1;
 
-    std::thread worker_;
-    std::atomic<bool> cancel_{false};
+    BackgroundTask task_;
     GraspPlanOutcome outcome_;
 
     QComboBox* objects_;

@@ -7,6 +7,7 @@
 #include "loaded_model.hpp"
 #include "model_tree.hpp"
 #include "planning_panel.hpp"
+#include "reachability_panel.hpp"
 
 #include <simox/core/exception.hpp>
 #include <simox/plugins/osg/osg_scene_graph.hpp>
@@ -63,6 +64,8 @@ void MainWindow::createPanels()
     dock("Planning", planningPanel_, Qt::LeftDockWidgetArea);
     graspPlanningPanel_ = new GraspPlanningPanel(this);
     dock("Grasp planning", graspPlanningPanel_, Qt::LeftDockWidgetArea);
+    reachabilityPanel_ = new ReachabilityPanel(this);
+    dock("Reachability", reachabilityPanel_, Qt::LeftDockWidgetArea);
 
     connect(tree_, &ModelTree::statusMessage, this, &MainWindow::showStatus);
     connect(jointPanel_, &JointPanel::jointValuesChanged, this, &MainWindow::refreshScene);
@@ -85,6 +88,13 @@ void MainWindow::createPanels()
             [this] { jointPanel_->refreshFromRobots(); });
     connect(graspPlanningPanel_, &GraspPlanningPanel::graspChanged, this, &MainWindow::refreshScene);
     connect(graspPlanningPanel_, &GraspPlanningPanel::statusMessage, this, &MainWindow::showStatus);
+    connect(reachabilityPanel_, &ReachabilityPanel::reachChanged, this,
+            [this]
+            {
+                content_ = nullptr; // new meshes: updateTransforms would keep the old ones
+                refreshScene();
+            });
+    connect(reachabilityPanel_, &ReachabilityPanel::statusMessage, this, &MainWindow::showStatus);
     connect(graspPanel_, &GraspPanel::selectionChanged, this,
             [this](int graspSet, bool showHand)
             {
@@ -181,6 +191,7 @@ void MainWindow::modelChanged()
     graspPanel_->setModel(model_.get(), settings_);
     planningPanel_->setModel(model_.get());
     graspPlanningPanel_->setModel(model_.get());
+    reachabilityPanel_->setModel(model_.get());
     content_ = nullptr; // new items: rebuild
     refreshScene();
 }
@@ -197,6 +208,8 @@ void MainWindow::refreshScene()
     drawList_ = model_ ? model_->draw(settings_) : simox::visualization::DrawList{};
     planningPanel_->drawPath(drawList_);
     graspPlanningPanel_->drawGrasp(drawList_);
+    reachabilityPanel_->drawReach(drawList_);
+    reachabilityPanel_->updateQuery(); // the TCP moved with the joints
     tree_->refreshJointValues();
     if (content_ && simox::osgviz::updateTransforms(*content_, drawList_))
     {

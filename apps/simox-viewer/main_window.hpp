@@ -1,6 +1,6 @@
 #pragma once
 // The viewer's window: the OSG view in the middle, the model tree, joint sliders, end effector
-// grasp, planning and grasp-planning panels around it, File and View menus.
+// grasp, planning, grasp-planning and reachability panels around it, File and View menus.
 
 #include "view_settings.hpp"
 
@@ -32,6 +32,7 @@ class JointPanel;
 class LoadedModel;
 class ModelTree;
 class PlanningPanel;
+class ReachabilityPanel;
 
 class MainWindow : public QMainWindow
 {
@@ -67,6 +68,7 @@ class MainWindow : public QMainWindow
     EndEffectorPanel& endEffectorPanel() { return *eefPanel_; }
     PlanningPanel& planningPanel() { return *planningPanel_; }
     GraspPlanningPanel& graspPlanningPanel() { return *graspPlanningPanel_; }
+    ReachabilityPanel& reachabilityPanel() { return *reachabilityPanel_; }
     const simox::visualization::DrawList& drawList() const { return drawList_; }
     /// How often the scene graph was built from scratch (joint moves should not rebuild).
     int sceneRebuilds() const { return sceneRebuilds_; }
@@ -93,6 +95,7 @@ class MainWindow : public QMainWindow
     GraspPanel* graspPanel_ = nullptr;
     PlanningPanel* planningPanel_ = nullptr;
     GraspPlanningPanel* graspPlanningPanel_ = nullptr;
+    ReachabilityPanel* reachabilityPanel_ = nullptr;
     QAction* fullAction_ = nullptr;
     QAction* collisionAction_ = nullptr;
     QAction* collisionDataAction_ = nullptr;

@@ -121,11 +121,7 @@ PlanningPanel::~PlanningPanel()
 
 void PlanningPanel::stopWorker()
 {
-    if (!worker_.joinable())
-        return;
-    cancel_ = true;
-    worker_.join();
-    cancel_ = false;
+    task_.stop();
 }
 
 void PlanningPanel::setConfig(const plugin::Config& config)
@@ -284,14 +280,10 @@ bool PlanningPanel::startPlan()
     showStatus(QString::fromStdString("Planning with " + request.planner + " (at most " +
                                       QString::number(request.timeLimitSeconds).toStdString() +
                                       " s)..."));
-    cancel_ = false;
     PlanningSession* session = session_.get();
-    worker_ = std::thread(
-        [this, session, request]
-        {
-            outcome_ = session->plan(request, &cancel_);
-            QMetaObject::invokeMethod(this, [this] { planFinished(); }, Qt::QueuedConnection);
-        });
+    task_.start(
+        this, [this, session, request] { outcome_ = session->plan(request, task_.cancelFlag()); },
+        [this] { planFinished(); });
     syncEnabled();
     return true;
 }
@@ -304,9 +296,8 @@ void PlanningPanel::waitForPlan()
 void PlanningPanel::planFinished()
 {
     // A queued call after waitForPlan() or stopWorker() already joined: nothing left to do.
-    if (!worker_.joinable())
+    if (!task_.join())
         return;
-    worker_.join();
     showStatus(QString::fromStdString(outcome_.summary(runningPlanner_)));
     syncEnabled();
     if (outcome_.solved())
@@ -355,7 +346,7 @@ void PlanningPanel::playTick()
 
 void PlanningPanel::drawPath(simox::visualization::DrawList& list) const
 {
-    if (session_ && !worker_.joinable())
+    if (session_ && !task_.running())
         session_->drawPath(list);
 }
 

@@ -6,6 +6,8 @@
 
 #include "planning_session.hpp"
 
+#include "background_task.hpp"
+
 #include <simox/plugin/config.hpp>
 #include <simox/visualization/draw_list.hpp>
 
@@ -51,7 +53,7 @@ class PlanningPanel : public QWidget
     /// The session of the chosen robot and set; null when there is none (no robot, or a set
     /// that cannot be planned: the status says why).
     PlanningSession* session() { return session_.get(); }
-    bool isPlanning() const { return worker_.joinable(); }
+    bool isPlanning() const { return task_.running(); }
     /// Starts the plan as the Plan button does; false (status says why) when it cannot start.
     bool startPlan();
     /// Waits for a running plan and shows its outcome (for tests and scripts).
@@ -90,8 +92,7 @@ class PlanningPanel : public QWidget
     std::optional<planning::State> capturedStart_, capturedGoal_;
     QString status_;
 
-    std::thread worker_;
-    std::atomic<bool> cancel_{false};
+    BackgroundTask task_;
     PlanOutcome outcome_;
     std::string runningPlanner_;
 

@@ -17,3 +17,6 @@ simox_add_test(test_grasp_planning_session SOURCES test_grasp_planning_session.c
 if(TARGET simox-mesh-loader-coin)
   add_dependencies(test_grasp_planning_session simox-mesh-loader-coin)
 endif()
+
+# The reachability panel's logic (ReachabilitySession): needs no display.
+simox_add_test(test_reachability_session SOURCES test_reachability_session.cpp LIBS simox-viewer-ui)

@@ -8,6 +8,7 @@
 #include "loaded_model.hpp"
 #include "main_window.hpp"
 #include "planning_panel.hpp"
+#include "reachability_panel.hpp"
 
 #include <VirtualRobot/EndEffector/EndEffector.h>
 #include <VirtualRobot/Nodes/RobotNode.h>
@@ -332,3 +333,54 @@ TEST_F(ViewerWindowTest, GraspPlanningPanelPlansStepsAndDrawsTheHandAtEachGrasp)
 }
 
 } // namespace
+
+TEST_F(ViewerWindowTest, ReachabilityPanelBuildsShowsAndQueriesTheTcp)
+{
+    MainWindow window;
+    window.openFile(std::string(SIMOX_PROJECT_DATA_DIR) + "/robots/demo_arm/demo_arm.xml");
+    simox::viewer::ReachabilityPanel& panel = window.reachabilityPanel();
+    ASSERT_NE(panel.session(), nullptr) << panel.statusText().toStdString();
+    auto* sets = panel.findChild<QComboBox*>("reach-set");
+    ASSERT_NE(sets, nullptr);
+    ASSERT_GE(sets->findText("Arm"), 0);
+    sets->setCurrentIndex(sets->findText("Arm"));
+    auto meshNamed = [&](const std::string& name)
+    {
+        for (const auto& m : window.drawList().meshes)
+            if (m.name == name)
+                return true;
+        return false;
+    };
+    EXPECT_FALSE(meshNamed("reachability"));
+    EXPECT_TRUE(panel.queryText().isEmpty());
+
+    // A coarse map (300 mm, 3 x 3 x 1 orientation cells at 3 rad), so 40000 samples fill most
+    // of its cells.
+    panel.setBuildSettings(40000, 2, 300.0, 3.0);
+    ASSERT_TRUE(panel.startBuild()) << panel.statusText().toStdString();
+    EXPECT_TRUE(panel.isBuilding());
+    panel.waitForBuild();
+    EXPECT_FALSE(panel.isBuilding());
+    EXPECT_TRUE(panel.statusText().startsWith("40000 poses, ")) << panel.statusText().toStdString();
+    EXPECT_EQ(panel.progressPercent(), 100);
+    ASSERT_TRUE(panel.session()->hasMap());
+    EXPECT_TRUE(meshNamed("reachability")) << "the voxels are drawn";
+    // The arm bent half-way is one of its own poses: reachable; the line follows the joints.
+    const VirtualRobot::RobotPtr robot = window.model()->robots().at(0);
+    const float bent[] = {0.3f, 0.5f, 0.0f, 1.0f, 0.0f, 0.8f, 0.0f};
+    for (int i = 0; i < 7; ++i)
+        robot->setJointValue("Joint" + std::to_string(i + 1), bent[i]);
+    window.refreshScene();
+    EXPECT_TRUE(panel.queryText().contains("reachable, entry")) << panel.queryText().toStdString();
+    EXPECT_EQ(panel.session()->queryTcp().entry, panel.session()->map().entry(panel.session()->queryTcp().tcpInBase));
+
+    panel.setDisplay(simox::viewer::ReachabilityPanel::Display::CutZ, 300.0);
+    EXPECT_TRUE(meshNamed("reachability cut"));
+    EXPECT_FALSE(meshNamed("reachability"));
+    panel.setDisplay(simox::viewer::ReachabilityPanel::Display::Hidden);
+    EXPECT_FALSE(meshNamed("reachability cut"));
+
+    // A map of another robot is refused naming the file; the built map stays.
+    EXPECT_THROW(panel.loadMap(std::string(SIMOX_TEST_DATA_DIR) + "/no-such-map.bin"), simox::Exception);
+    EXPECT_TRUE(panel.session()->hasMap());
+}
