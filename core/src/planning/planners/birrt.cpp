@@ -29,8 +29,8 @@ void BiRrt::declareParams()
     declareParam("lazy_factor",
                  "the trees' motions are checked this many times more coarsely than the motion "
                  "validator's resolution; a path is completed by the final re-check when the "
-                 "trees meet, and a failing edge leaves the trees (1: every edge at the "
-                 "resolution, as Simox)",
+                 "trees meet, and a failing edge leaves the trees (default 4; 1: every edge "
+                 "at the resolution, as Simox)",
                  lazyFactor_, {1.0, 1e6});
     declareParam("seed", "seed of the random states, for repeatable runs", seed_);
     declareParam("max_iterations", "give up after this many iterations (0: no limit)",

@@ -20,7 +20,7 @@ class Tree;
 /// search, as IK-RRT). Parameters: mode_a, mode_b (how the tree grown towards a random state
 /// and the other tree grow: extend | connect | connect-complete, both connect by default),
 /// step_size (1.0, the longest tree edge), goal_probability (0.1: the chance per iteration of
-/// sampling a new goal root, with a GoalSampler), lazy_factor (the trees check motions this
+/// sampling a new goal root, with a GoalSampler), lazy_factor (4: the trees check motions this
 /// many resolutions apart, the final re-check completes a joining path; 1: Simox's checks),
 /// seed, max_iterations (0: only the termination condition).
 class SIMOX_CORE_EXPORT BiRrt : public Planner
@@ -45,7 +45,9 @@ class SIMOX_CORE_EXPORT BiRrt : public Planner
     std::string modeB_ = "connect";
     double stepSize_ = 1.0;
     double goalProbability_ = 0.1;
-    double lazyFactor_ = 1.0;
+    /// Lazy by default: on the Panda shelf 4 checks about half the states of 1 (Simox's) with
+    /// the same 50/50 solved (docs/planning.md).
+    double lazyFactor_ = 4.0;
     std::uint64_t seed_ = 0;
     std::uint64_t maxIterations_ = 0;
     std::unique_ptr<rrt::Tree> startTree_;
