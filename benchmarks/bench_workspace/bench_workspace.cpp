@@ -76,6 +76,34 @@ double fillRate(const ws::WorkspaceChain& chain, const ws::WorkspaceGridSpec& sp
     return best;
 }
 
+/// Poses per second of the fill's forward kinematics alone on one thread (the same sampling,
+/// setValues and the TCP pose in the base frame, no cell update): the bound the fill can reach.
+double fkOnlyRate(const ws::WorkspaceChain& chain, std::uint64_t samples)
+{
+    double best = 0;
+    model::RobotData data(*chain.model);
+    data.enforceJointLimits = false;
+    Eigen::VectorXd q(chain.group.size());
+    for (int repeat = 0; repeat < 3; ++repeat)
+    {
+        std::mt19937_64 random(ws::blockSeed(9, static_cast<std::uint64_t>(repeat)));
+        double sink = 0;
+        const auto start = bench::Clock::now();
+        for (std::uint64_t s = 0; s < samples; ++s)
+        {
+            for (Eigen::Index j = 0; j < q.size(); ++j)
+                q[j] = chain.group.lo[j] + (chain.group.hi[j] - chain.group.lo[j]) * double(random() >> 11) * 0x1.0p-53;
+            chain.group.setValues(*chain.model, data, q);
+            sink += chain.relativeTcpPose(data).translation().x();
+        }
+        const double sec = bench::nsSince(start) * 1e-9;
+        volatile double keep = sink;
+        (void)keep;
+        best = std::max(best, double(samples) / sec);
+    }
+    return best;
+}
+
 /// poses_per_s that `mpirun -n ranks simox reach build ... --json` reports (0 when it fails).
 double mpiRate(const RobotCase& c, int ranks, std::uint64_t samples)
 {
@@ -128,7 +156,8 @@ int main(int argc, char** argv)
         {"armar3_torso_right_arm", shared + "/data/simox/robots/ArmarIII/ArmarIII.xml", "TorsoRightArm", "Platform",
          {}, {}}};
     std::vector<Row> rows;
-    double queryNs = 0;
+    double queryNs = 0, poseToCellNs = 0;
+    nlohmann::json fkOnly = nlohmann::json::object();
     nlohmann::json notes = nlohmann::json::array();
     for (const RobotCase& c : cases)
     {
@@ -142,6 +171,7 @@ int main(int argc, char** argv)
         const auto model = io::loadRobotModel(c.file, options);
         ws::WorkspaceChain chain = ws::WorkspaceChain::make(model, c.set, "", c.base);
         const ws::WorkspaceGridSpec spec = gridOf(chain);
+        fkOnly[c.name] = fkOnlyRate(chain, samples);
         for (int threads : {1, 2})
         {
             Row r{c.name, threads, 1, false, 0, samples, 0};
@@ -205,6 +235,22 @@ int main(int argc, char** argv)
                 sink = sink + hits;
             }
             queryNs = bench::median(perQuery);
+            // The query's pose -> cell part alone (Hopf coordinates and the index rule).
+            const ws::VoxelIndexer indexer(spec);
+            std::vector<double> perCell;
+            for (int rep = 0; rep < 200; ++rep)
+            {
+                const auto start = bench::Clock::now();
+                int inside = 0;
+                for (const Pose& p : poses)
+                {
+                    ws::Voxel v;
+                    inside += indexer.voxelOf(ws::poseToVector(p, spec.orientation), v) ? v[5] + 1 : 0;
+                }
+                perCell.push_back(bench::nsSince(start) / double(poses.size()));
+                sink = sink + inside;
+            }
+            poseToCellNs = bench::median(perCell);
         }
     }
     const double hw = std::thread::hardware_concurrency();
@@ -221,6 +267,8 @@ int main(int argc, char** argv)
                                    {"samples", r.samples},
                                    {"rejected_samples", r.rejected}});
         out["query_ns_median"] = queryNs;
+        out["pose_to_cell_ns_median"] = poseToCellNs;
+        out["fk_only_poses_per_s"] = fkOnly;
         out["grid"] = "100 mm / 0.5 rad, translation bounds from 2000 samples widened by 20 %, Hopf ranges";
         out["hardware_threads"] = hw;
         out["notes"] = notes;
@@ -233,7 +281,11 @@ int main(int argc, char** argv)
         std::cout << std::left << std::setw(26) << r.robot << std::right << std::setw(8) << r.threads << std::setw(7)
                   << r.ranks << std::setw(11) << (r.collision ? "yes" : "no") << std::setw(16) << std::fixed
                   << std::setprecision(0) << r.posesPerS << '\n';
-    std::cout << "isReachable median: " << std::setprecision(1) << queryNs << " ns\n";
+    std::cout << "isReachable median: " << std::setprecision(1) << queryNs << " ns (pose -> cell " << poseToCellNs
+              << " ns)\n";
+    for (const auto& [robot, rate] : fkOnly.items())
+        std::cout << "FK alone, 1 thread, " << robot << ": " << std::setprecision(0) << rate.get<double>()
+                  << " poses/s\n";
     for (const auto& n : notes)
         std::cout << "note: " << n.get<std::string>() << '\n';
     return 0;

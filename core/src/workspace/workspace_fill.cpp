@@ -56,7 +56,8 @@ struct SampleRanges
     }
 };
 
-struct ThreadTotals
+/// One thread's counters, a cache line of its own (they change on every sample).
+struct alignas(64) ThreadTotals
 {
     FillResult result;
     std::uint64_t newCells = 0;
@@ -89,12 +90,13 @@ void combine(FillResult& into, const FillResult& r)
     }
 }
 
-/// Runs this process's share of the sample blocks on the requested threads. `perSample(t, data,
-/// x, voxel, inGrid)` is called for every accepted configuration by thread t; it returns true
-/// when it filled a cell that was empty in that thread's own storage (for the progress line).
-template <class PerSample>
+/// Runs this process's share of the sample blocks on the requested threads. Thread t makes its
+/// sink with makeSink(t) on its own stack; `sink.add(data, voxel, inGrid)` is called for every
+/// accepted configuration and `sink.flush()` when the thread is done. Both return the number of
+/// cells they filled that were empty in that thread's own storage (for the progress line).
+template <class MakeSink>
 FillResult runBlocks(const WorkspaceChain& chain, const WorkspaceGridSpec& spec, const FillRequest& request, int threads,
-                     PerSample&& perSample)
+                     MakeSink&& makeSink)
 {
     SIMOX_THROW_IF(!chain.model, "workspace fill: the chain has no model");
     SIMOX_THROW_IF(request.blockSize == 0, "workspace fill: expected a block size > 0, got 0");
@@ -119,13 +121,16 @@ FillResult runBlocks(const WorkspaceChain& chain, const WorkspaceGridSpec& spec,
     const SampleRanges ranges(chain);
     const model::RobotData initial(*chain.model);
 
+    const VoxelIndexer indexer(spec);
     auto work = [&](int t)
     {
         model::RobotData data = initial;
         data.enforceJointLimits = false;
         collision::WorldScratch scratch;
         Eigen::VectorXd q(chain.group.size());
-        ThreadTotals& mineTotals = totals[static_cast<std::size_t>(t)];
+        // Counted here, copied to totals[t] at the end: no cache line shared with another thread.
+        ThreadTotals mineTotals;
+        auto sink = makeSink(t);
         std::uint64_t reported = 0;
         for (std::size_t i; (i = next.fetch_add(1)) < mine.size();)
         {
@@ -161,9 +166,8 @@ FillResult runBlocks(const WorkspaceChain& chain, const WorkspaceGridSpec& spec,
                 extend(mineTotals.result, x);
                 ++mineTotals.result.posesAdded;
                 Voxel v;
-                const bool inGrid = spec.voxelOf(x, v);
-                if (perSample(t, data, x, v, inGrid))
-                    ++mineTotals.newCells;
+                const bool inGrid = indexer.voxelOf(x, v);
+                mineTotals.newCells += sink.add(data, v, inGrid);
             }
             const std::uint64_t d = done.fetch_add(n) + n;
             cells.fetch_add(mineTotals.newCells - reported);
@@ -174,6 +178,8 @@ FillResult runBlocks(const WorkspaceChain& chain, const WorkspaceGridSpec& spec,
                 request.progress(FillProgress{d, myTotal, cells.load()});
             }
         }
+        mineTotals.newCells += sink.flush();
+        totals[static_cast<std::size_t>(t)] = mineTotals;
     };
     if (threads == 1)
         work(0);
@@ -302,19 +308,53 @@ CountGrid countPoses(const WorkspaceChain& chain, const WorkspaceGridSpec& spec,
     std::vector<std::unique_ptr<CountGrid>> grids;
     for (int t = 0; t < threads; ++t)
         grids.push_back(std::make_unique<CountGrid>(spec));
-    result = runBlocks(chain, spec, request, threads,
-                       [&](int t, const model::RobotData&, const Vector6f&, const Voxel& v, bool inGrid)
-                       {
-                           if (!inGrid)
-                               return false;
-                           std::uint32_t& c =
-                               grids[static_cast<std::size_t>(t)]->blockForWriting(spec.xyzIndex(v))[spec.orientationIndex(v)];
-                           return c++ == 0;
-                       });
-    for (int t = 1; t < threads; ++t)
+    // The count of a sample is incremented one sample later: its cache line is prefetched at
+    // once and arrives while the next sample's forward kinematics runs (the grids are far larger
+    // than the caches, so a direct increment would wait for memory on most samples).
+    struct CountSink
     {
-        grids[0]->merge(*grids[static_cast<std::size_t>(t)]);
-        grids[static_cast<std::size_t>(t)].reset();
+        CountGrid* grid;
+        const VoxelIndexer* indexer;
+        std::uint32_t* pending = nullptr;
+        std::uint64_t add(const model::RobotData&, const Voxel& v, bool inGrid)
+        {
+            const std::uint64_t fresh = flush();
+            if (inGrid)
+            {
+                pending = grid->blockForWriting(indexer->xyzIndex(v)) + indexer->orientationIndex(v);
+                __builtin_prefetch(pending, 1);
+            }
+            return fresh;
+        }
+        std::uint64_t flush()
+        {
+            if (!pending)
+                return 0;
+            const bool fresh = (*pending)++ == 0;
+            pending = nullptr;
+            return fresh ? 1 : 0;
+        }
+    };
+    const VoxelIndexer indexer(spec);
+    result = runBlocks(chain, spec, request, threads,
+                       [&](int t) { return CountSink{grids[static_cast<std::size_t>(t)].get(), &indexer}; });
+    // The merge on the same threads, each over its own range of (x,y,z) cells of grid 0.
+    if (threads > 1)
+    {
+        const std::uint64_t cells = spec.numberOfXyzCells();
+        auto mergeRange = [&](int part)
+        {
+            const std::uint64_t begin = cells * std::uint64_t(part) / std::uint64_t(threads);
+            const std::uint64_t end = cells * std::uint64_t(part + 1) / std::uint64_t(threads);
+            for (int t = 1; t < threads; ++t)
+                grids[0]->merge(*grids[static_cast<std::size_t>(t)], begin, end);
+        };
+        std::vector<std::thread> pool;
+        for (int part = 1; part < threads; ++part)
+            pool.emplace_back(mergeRange, part);
+        mergeRange(0);
+        for (auto& th : pool)
+            th.join();
     }
     return std::move(*grids[0]);
 }
@@ -364,18 +404,28 @@ WorkspaceMap manipulabilityPoses(const WorkspaceChain& chain, const WorkspaceGri
     std::vector<std::unique_ptr<WorkspaceMap>> maps;
     for (int t = 0; t < threads; ++t)
         maps.push_back(std::make_unique<WorkspaceMap>(spec));
+    struct MaxSink
+    {
+        WorkspaceMap* map;
+        const WorkspaceChain* chain;
+        const ManipulabilityOptions* measure;
+        float maxManipulability;
+        std::uint64_t add(const model::RobotData& data, const Voxel& v, bool inGrid)
+        {
+            if (!inGrid)
+                return 0;
+            const std::uint8_t e = manipulabilityEntry(
+                manipulability(*chain->model, data, chain->group, chain->tcp, *measure), maxManipulability);
+            std::uint8_t& c = map->blockForWriting(map->spec().xyzIndex(v))[map->spec().orientationIndex(v)];
+            const bool fresh = c == 0;
+            c = std::max(c, e);
+            return fresh ? 1 : 0;
+        }
+        std::uint64_t flush() { return 0; }
+    };
     result = runBlocks(chain, spec, request, threads,
-                       [&](int t, const model::RobotData& data, const Vector6f&, const Voxel& v, bool inGrid)
-                       {
-                           if (!inGrid)
-                               return false;
-                           const std::uint8_t e = manipulabilityEntry(
-                               manipulability(*chain.model, data, chain.group, chain.tcp, measure), maxManipulability);
-                           std::uint8_t& c =
-                               maps[static_cast<std::size_t>(t)]->blockForWriting(spec.xyzIndex(v))[spec.orientationIndex(v)];
-                           const bool fresh = c == 0;
-                           c = std::max(c, e);
-                           return fresh;
+                       [&](int t) {
+                           return MaxSink{maps[static_cast<std::size_t>(t)].get(), &chain, &measure, maxManipulability};
                        });
     for (int t = 1; t < threads; ++t)
     {
