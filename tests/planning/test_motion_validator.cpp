@@ -5,6 +5,7 @@
 
 #include <simox/planning/clearance_motion_validator.hpp>
 #include <simox/planning/motion_validator.hpp>
+#include <simox/planning/path.hpp>
 #include <simox/planning/planners/birrt.hpp>
 
 #include <gtest/gtest.h>
@@ -142,6 +143,33 @@ TEST(DiscreteMotionValidator, SplitsAMotionIntoCeilLengthOverResolutionPartsChec
     CheckCounter stopped;
     EXPECT_FALSE(walled.checkMotion(Eigen::Vector2d(1, 1), Eigen::Vector2d(1.55, 1), &stopped));
     EXPECT_EQ(stopped.states, 2u);
+}
+
+TEST(FinalRecheck, ChecksEachSegmentsEndsThenCoarseToFineAndNamesTheFirstFailingSegment)
+{
+    const auto si = simox::test::mazeSpace(0.1);
+    // (1, 1) -> (9, 1) at a step of 0.1: 80 parts; the start, the end (both free), then the
+    // middle, x = 5, in the wall: 3 states, where a walk from the start would check 36.
+    CheckCounter counter;
+    const auto failing = simox::planning::firstInvalidSegment(
+        *si, {Eigen::Vector2d(1, 1), Eigen::Vector2d(9, 1)}, 0.1, &counter);
+    ASSERT_TRUE(failing.has_value());
+    EXPECT_EQ(*failing, 0u);
+    EXPECT_EQ(counter.states, 3u);
+    // A free first segment is checked whole (its 11 states, the start included), then the
+    // second, through the wall, fails at its middle: its end and middle are 2 more.
+    CheckCounter two;
+    const auto second = simox::planning::firstInvalidSegment(
+        *si, {Eigen::Vector2d(1, 1), Eigen::Vector2d(2, 1), Eigen::Vector2d(8, 1)}, 0.1, &two);
+    ASSERT_TRUE(second.has_value());
+    EXPECT_EQ(*second, 1u);
+    EXPECT_EQ(two.states, 13u);
+    // A valid path: every state of densifyPath(path, step), each once.
+    const simox::planning::Path free = {Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 3),
+                                        Eigen::Vector2d(2, 3)};
+    CheckCounter all;
+    EXPECT_FALSE(simox::planning::firstInvalidSegment(*si, free, 0.1, &all));
+    EXPECT_EQ(all.states, simox::planning::densifyPath(si->space(), free, 0.1).size());
 }
 
 TEST(DiscreteMotionValidator, WalksUpToTheFirstInvalidState)
