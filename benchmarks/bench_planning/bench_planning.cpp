@@ -356,7 +356,8 @@ std::vector<Outcome> runPlanner(const std::string& spec, const std::vector<std::
                                               &recheck);
                 std::cerr << "\n" << spec << " query " << query.id << ": " << o.ms << " ms, "
                           << result.stats.statesChecked << " checks (" << recheck.states
-                          << " in the path's re-check), " << result.status.toString() << "\n";
+                          << " in the path's re-check), " << result.stats.iterations
+                          << " iterations, " << result.status.toString() << "\n";
             }
             o.lengthRaw = planning::pathLength(*setup.space, result.path, false);
             planning::ShortcutOptions shortcut;
