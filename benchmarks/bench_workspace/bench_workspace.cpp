@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -104,6 +105,43 @@ double fkOnlyRate(const ws::WorkspaceChain& chain, std::uint64_t samples)
     return best;
 }
 
+/// The pose -> cell route before the fast path (kept here as the same-run baseline): Hopf
+/// coordinates through the quaternion with libm's atan2/asin and fmod, and Simox's index rule
+/// with a division per dimension.
+bool referencePoseToCell(const Pose& pose, const ws::WorkspaceGridSpec& spec, ws::Voxel& v)
+{
+    auto wrap = [](double a)
+    {
+        a = std::fmod(a, 2.0 * M_PI);
+        if (a < 0)
+            a += 2.0 * M_PI;
+        return a >= 2.0 * M_PI ? 0.0 : a;
+    };
+    Eigen::Quaterniond q(pose.linear());
+    q.normalize();
+    if (q.w() < 0)
+        q.coeffs() = -q.coeffs();
+    const double psi = std::atan2(q.z(), q.w()), phi = std::atan2(q.y(), q.x());
+    const double s = std::min(1.0, std::sqrt(q.x() * q.x() + q.y() * q.y()));
+    const ws::Vector6f x{float(pose.translation().x()), float(pose.translation().y()), float(pose.translation().z()),
+                         float(wrap(phi - psi)), float(wrap(psi + phi)), float(std::asin(s))};
+    for (std::size_t k = 0; k < 6; ++k)
+    {
+        const float p = (x[k] - spec.minBounds[k]) / (spec.maxBounds[k] - spec.minBounds[k]) * float(spec.numVoxels[k]);
+        if (!std::isfinite(p))
+            return false;
+        int i = static_cast<int>(p);
+        if (i == -1 && p > -1.5f)
+            i = 0;
+        else if (i == spec.numVoxels[k] && p < float(spec.numVoxels[k]) + 0.5f)
+            i = spec.numVoxels[k] - 1;
+        if (i < 0 || i >= spec.numVoxels[k])
+            return false;
+        v[k] = i;
+    }
+    return true;
+}
+
 /// poses_per_s that `mpirun -n ranks simox reach build ... --json` reports (0 when it fails).
 double mpiRate(const RobotCase& c, int ranks, std::uint64_t samples)
 {
@@ -156,7 +194,8 @@ int main(int argc, char** argv)
         {"armar3_torso_right_arm", shared + "/data/simox/robots/ArmarIII/ArmarIII.xml", "TorsoRightArm", "Platform",
          {}, {}}};
     std::vector<Row> rows;
-    double queryNs = 0, poseToCellNs = 0;
+    double queryNs = 0, poseToCellNs = 0, referenceNs = 0;
+    std::uint64_t cellDisagreements = 0;
     nlohmann::json fkOnly = nlohmann::json::object();
     nlohmann::json notes = nlohmann::json::array();
     for (const RobotCase& c : cases)
@@ -251,6 +290,27 @@ int main(int argc, char** argv)
                 sink = sink + inside;
             }
             poseToCellNs = bench::median(perCell);
+            std::vector<double> perReference;
+            for (int rep = 0; rep < 200; ++rep)
+            {
+                const auto start = bench::Clock::now();
+                int inside = 0;
+                for (const Pose& p : poses)
+                {
+                    ws::Voxel v;
+                    inside += referencePoseToCell(p, spec, v) ? v[5] + 1 : 0;
+                }
+                perReference.push_back(bench::nsSince(start) / double(poses.size()));
+                sink = sink + inside;
+            }
+            referenceNs = bench::median(perReference);
+            for (const Pose& p : poses)
+            {
+                ws::Voxel a{}, b{};
+                const bool ia = indexer.voxelOf(ws::poseToVector(p, spec.orientation), a);
+                const bool ib = referencePoseToCell(p, spec, b);
+                cellDisagreements += (ia != ib || (ia && a != b)) ? 1 : 0;
+            }
         }
     }
     const double hw = std::thread::hardware_concurrency();
@@ -268,6 +328,8 @@ int main(int argc, char** argv)
                                    {"rejected_samples", r.rejected}});
         out["query_ns_median"] = queryNs;
         out["pose_to_cell_ns_median"] = poseToCellNs;
+        out["pose_to_cell_reference_ns_median"] = referenceNs;
+        out["pose_to_cell_disagreements"] = cellDisagreements;
         out["fk_only_poses_per_s"] = fkOnly;
         out["grid"] = "100 mm / 0.5 rad, translation bounds from 2000 samples widened by 20 %, Hopf ranges";
         out["hardware_threads"] = hw;
@@ -282,7 +344,8 @@ int main(int argc, char** argv)
                   << r.ranks << std::setw(11) << (r.collision ? "yes" : "no") << std::setw(16) << std::fixed
                   << std::setprecision(0) << r.posesPerS << '\n';
     std::cout << "isReachable median: " << std::setprecision(1) << queryNs << " ns (pose -> cell " << poseToCellNs
-              << " ns)\n";
+              << " ns; the route before, same run: " << referenceNs << " ns; cells differing: " << cellDisagreements
+              << " of 4096)\n";
     for (const auto& [robot, rate] : fkOnly.items())
         std::cout << "FK alone, 1 thread, " << robot << ": " << std::setprecision(0) << rate.get<double>()
                   << " poses/s\n";
