@@ -5,17 +5,12 @@
 namespace simox::tool
 {
 
-double parseFiniteNumber(const std::string& option, const std::string& text)
-{
-    return parseNumberOption(option, text);
-}
-
 std::pair<std::string, double> parseJointAssignment(const std::string& text)
 {
     const std::size_t eq = text.rfind('=');
     if (eq == std::string::npos || eq == 0)
         throw UsageError("--set expects NODE=VALUE, got '" + text + "'");
-    return {text.substr(0, eq), parseFiniteNumber("--set " + text, text.substr(eq + 1))};
+    return {text.substr(0, eq), parseNumberOption("--set " + text, text.substr(eq + 1))};
 }
 
 int parsePixelSize(const std::string& option, const std::string& text, int minimum, int maximum)

@@ -1,6 +1,7 @@
 #pragma once
 // Values of command-line options shared by `simox` commands and `simox-viewer`, so that the
-// same option reads and fails the same way everywhere.
+// same option reads and fails the same way everywhere. Numbers: numeric_option.hpp, the one
+// parser of every numeric option.
 
 #include "command_line.hpp"
 
@@ -11,9 +12,6 @@
 
 namespace simox::tool
 {
-
-/// A finite number given to `option` (parseNumberOption without bounds, numeric_option.hpp).
-double parseFiniteNumber(const std::string& option, const std::string& text);
 
 /// NODE=VALUE of --set (VALUE in radians or millimetres).
 std::pair<std::string, double> parseJointAssignment(const std::string& text);

@@ -1,5 +1,6 @@
 #include "viewer_options.hpp"
 
+#include "numeric_option.hpp"
 #include "option_values.hpp"
 
 
@@ -46,9 +47,9 @@ ViewerOptions parseViewerOptions(const std::vector<std::string>& arguments)
         {
             Eigen::Vector3d eye, center;
             for (int k = 0; k < 3; ++k)
-                eye[k] = tool::parseFiniteNumber("--camera", value());
+                eye[k] = tool::parseNumberOption("--camera", value());
             for (int k = 0; k < 3; ++k)
-                center[k] = tool::parseFiniteNumber("--camera", value());
+                center[k] = tool::parseNumberOption("--camera", value());
             if ((eye - center).norm() < 1e-6)
                 throw UsageError("--camera: the eye and the center must differ");
             options.camera = std::make_pair(eye, center);

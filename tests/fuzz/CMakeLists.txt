@@ -68,7 +68,8 @@ if(SIMOX_FUZZ)
   add_custom_target(simox-fuzzers)
   file(REMOVE_RECURSE ${CMAKE_BINARY_DIR}/fuzz)
   get_target_property(core_sources simox-core SOURCES)
-  list(FILTER core_sources INCLUDE REGEX "/core/src/(core|geometry|io|math|model|plugin|xml)/[^/]*\\.cpp$")
+  # Of the workspace module only the map and its files (the fills need collision and kinematics).
+  list(FILTER core_sources INCLUDE REGEX "/core/src/((core|geometry|io|math|model|plugin|xml)/[^/]*|workspace/workspace_(map|file))\\.cpp$")
   # The built-in plugins (and the discovery that registers them) pull in every other module.
   list(FILTER core_sources EXCLUDE REGEX "/(builtin_plugins|plugin_discovery|plugin_options)\\.cpp$")
   add_library(simox-fuzz-core STATIC ${core_sources})
@@ -79,8 +80,9 @@ if(SIMOX_FUZZ)
   # What those modules link (core/src/plugin/sources.cmake; imported targets are per folder).
   find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
   find_package(tomlplusplus 3 REQUIRED)
+  find_package(BZip2 REQUIRED)
   target_link_libraries(simox-fuzz-core PUBLIC Eigen3::Eigen Threads::Threads Boost::headers Boost::filesystem
-    tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})
+    tomlplusplus::tomlplusplus BZip2::BZip2 ${CMAKE_DL_LIBS})
   simox_project_target(simox-fuzz-core)
   set(SIMOX_FUZZ_CORE simox-fuzz-core)
 else()
@@ -101,8 +103,10 @@ simox_fuzz_harness(config_toml EXT .toml SEEDS ${data} ${test_data})
 simox_fuzz_harness(urdf EXT .urdf SEEDS ${data} ${test_data} ${shared}/urdf)
 simox_fuzz_harness(mjcf EXT .xml CONTAINS "<mujoco" SEEDS ${data} ${test_data} ${shared}/mjcf)
 
-# --- Readers still to get a harness (issue 18): ------------------------------------------------
-# The reachability/workspace files (core/src/workspace, landed at the end of this work): add
-#   simox_fuzz_harness(workspace SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/workspace)
-# with fuzz_workspace.cpp beside this file (see fuzz_support.hpp for what a harness checks), and
-# "workspace" to the module list of simox-fuzz-core above (it links BZip2).
+# SRDF: a fixed URDF arm (in the harness) with the input as its SRDF; ../shared's SRDFs name
+# other robots' links, so they mostly reach the reader's warnings.
+simox_fuzz_harness(srdf EXT .srdf SEEDS ${shared}/urdf)
+# The reachability/manipulability files: the seed corpus (tests/fuzz/corpus/workspace/, every
+# layout) is written by serializeWorkspace (test_workspace_file's FuzzCorpusIsWhatTheWriterWrites
+# checks that it still is).
+simox_fuzz_harness(workspace)

@@ -149,7 +149,11 @@ TEST(ObjLoader, MaterialLibraryThatIsNotARegularFileIsAWarning)
         EXPECT_EQ(r.mesh.numberOfTriangles(), 1u);
         ASSERT_FALSE(r.warnings.empty());
         EXPECT_EQ(r.warnings[0].line, 1);
-        EXPECT_NE(r.warnings[0].message.find(library + ": not a regular file"), std::string::npos)
+        // The words of simox::whyNotARegularFile, as for an input file.
+        EXPECT_NE(r.warnings[0].message.find(library + (library == dir.path.string() ? ": is a folder, not a file"
+                                                        : library == "/dev/zero"    ? ": is a device, not a regular file"
+                                                                                    : ": is a FIFO (named pipe), not a regular file")),
+                  std::string::npos)
             << r.warnings[0].message;
     }
 }
@@ -166,7 +170,7 @@ TEST(MeshLoaderSet, FormatComesFromTheHeaderNotTheExtension)
     EXPECT_NE(unknown.find("random_bytes.bin"), std::string::npos) << unknown;
     EXPECT_NE(unknown.find("stl, obj"), std::string::npos) << unknown;
     const std::string missing = loadError(mesh("no_such_file.stl"));
-    EXPECT_NE(missing.find("does not exist"), std::string::npos) << missing;
+    EXPECT_NE(missing.find("no_such_file.stl: no such file"), std::string::npos) << missing;
 }
 
 TEST(LoadGeometry, MergesFilesAndAppliesBoundingBoxAndScaling)

@@ -140,8 +140,7 @@ TEST_F(ConfigFiles, ExplicitFilesMustExist)
     }
     catch (const simox::Exception& e)
     {
-        EXPECT_EQ(std::string(e.what()), "--config names " + (root / "missing.toml").string() +
-                                             ", which is not a readable file");
+        EXPECT_EQ(std::string(e.what()), "--config names " + (root / "missing.toml").string() + ": no such file");
     }
 }
 

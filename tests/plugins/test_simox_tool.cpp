@@ -140,7 +140,7 @@ TEST(SimoxTool, AMissingConfigFileIsAnError)
     const ToolRun run = simox("plugins --config /nonexistent/simox.toml");
     EXPECT_EQ(run.status, 2);
     EXPECT_EQ(run.err,
-              "simox: --config names /nonexistent/simox.toml, which is not a readable file\n");
+              "simox: --config names /nonexistent/simox.toml: no such file\n");
 }
 
 TEST(SimoxTool, ConfigListsEachPluginsParametersWithValuesAndOrigins)

@@ -8,9 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
 #include <random>
 
 using namespace simox;
@@ -366,7 +369,7 @@ TEST(WorkspaceFile, SaveIsAtomicAndLoadNamesTheFile)
     }
     catch (const Exception& e)
     {
-        EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(dir.string() + ": is a folder, not a file"), std::string::npos) << e.what();
     }
     // Truncated on disk: the path and offset are named.
     {
@@ -384,4 +387,115 @@ TEST(WorkspaceFile, SaveIsAtomicAndLoadNamesTheFile)
         EXPECT_NE(std::string(e.what()).find((dir / "short.bin").string() + ": byte "), std::string::npos) << e.what();
     }
     fs::remove_all(dir);
+}
+
+// A header that asks for a grid its data cannot hold, or that does not fit the memory limit, is
+// refused before anything is allocated (a 200-byte file could otherwise ask for gigabytes);
+// infinite bounds or steps are refused like min >= max.
+TEST(WorkspaceFile, AGridTheDataCannotHoldIsRefusedBeforeItIsAllocated)
+{
+    const WorkspaceMap map = sampleMap(OrientationType::RPY);
+    for (FileVersion v : {FileVersion{2, 9}, FileVersion{2, 4}, FileVersion{2, 0}, FileVersion{1, 0}})
+    {
+        const WorkspaceMap m = v.major == 2 && v.minor == 9 ? sampleMap(OrientationType::Hopf) : map;
+        std::string b = serializeWorkspace(m, v);
+        const std::size_t counts = b.find("not set") + 7 + 16; // after loops, configs, steps
+        const std::int32_t huge = 1 << 30;
+        std::memcpy(b.data() + counts, &huge, 4);
+        const std::string e = errorOf(b, "big.bin");
+        EXPECT_EQ(e.rfind("big.bin: byte " + std::to_string(counts) + ": the grid of ", 0), 0u) << e;
+        EXPECT_NE(e.find("cannot be in the"), std::string::npos) << e;
+    }
+    // The memory limit: the sample grid needs about 28 KB.
+    const std::string bytes = serializeWorkspace(sampleMap(OrientationType::Hopf));
+    try
+    {
+        parseWorkspace(bytes, "m.bin", nullptr, 1000);
+        ADD_FAILURE() << "a grid over the memory limit was read";
+    }
+    catch (const Exception& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("MiB available"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(parseWorkspace(bytes, "m.bin", nullptr, 1u << 20).sameEntries(sampleMap(OrientationType::Hopf)));
+    // An infinite upper bound, an infinite translation step.
+    {
+        std::string b = bytes;
+        const std::size_t bounds = b.find("not set") + 7 + 16 + 24 + 8;
+        const float inf = std::numeric_limits<float>::infinity();
+        std::memcpy(b.data() + bounds + 4, &inf, 4);
+        EXPECT_NE(errorOf(b).find("byte " + std::to_string(bounds) + ": expected finite bounds"), std::string::npos)
+            << errorOf(b);
+        b = bytes;
+        std::memcpy(b.data() + bounds - 40, &inf, 4); // the translation step
+        EXPECT_NE(errorOf(b).find("expected steps > 0, got inf"), std::string::npos) << errorOf(b);
+    }
+}
+
+// The seed corpus of the workspace fuzz harness (tests/fuzz/corpus/workspace/) is what the
+// writer writes for a tiny map in every layout. SIMOX_WRITE_FUZZ_CORPUS=1 writes it again.
+TEST(WorkspaceFile, FuzzCorpusIsWhatTheWriterWrites)
+{
+    struct Seed
+    {
+        const char* name;
+        FileVersion version;
+        OrientationType orientation;
+        MapKind kind;
+    };
+    const fs::path folder = fs::path(SIMOX_TEST_DATA_DIR).parent_path() / "fuzz" / "corpus" / "workspace";
+    const char* write = std::getenv("SIMOX_WRITE_FUZZ_CORPUS");
+    const bool writing = write && std::string(write) == "1";
+    int compared = 0;
+    for (const Seed& seed : {Seed{"reach_1_0_raw.bin", {1, 0}, OrientationType::RPY, MapKind::Reachability},
+                             Seed{"reach_1_2_raw.bin", {1, 2}, OrientationType::RPY, MapKind::Reachability},
+                             Seed{"reach_2_0_rle.bin", {2, 0}, OrientationType::RPY, MapKind::Reachability},
+                             Seed{"manip_2_3_rle.bin", {2, 3}, OrientationType::RPY, MapKind::Manipulability},
+                             Seed{"reach_2_4_cell_rle.bin", {2, 4}, OrientationType::RPY, MapKind::Reachability},
+                             Seed{"reach_2_7_bzip2.bin", {2, 7}, OrientationType::EulerXYZExtrinsic, MapKind::Reachability},
+                             Seed{"reach_2_9_bzip2.bin", {2, 9}, OrientationType::Hopf, MapKind::Reachability},
+                             Seed{"manip_2_9_bzip2.bin", {2, 9}, OrientationType::Hopf, MapKind::Manipulability}})
+    {
+        SCOPED_TRACE(seed.name);
+        // 3 x 3 x 2 positions, 3 x 3 x 2 orientations: 324 cells, 12 of them set.
+        const WorkspaceGridSpec s = WorkspaceGridSpec::make(50, 1.5f, {-50, -50, 0, 0, 0, 0}, {50, 50, 50, 3, 3, 1.5f},
+                                                            seed.orientation);
+        WorkspaceInfo info;
+        info.kind = seed.kind;
+        info.robotType = "Arm";
+        info.nodeSet = "Joints";
+        info.jointLimits = {{-1, 1}, {-2, 2}};
+        info.tcp = "TCP";
+        info.base = "Base";
+        info.buildUpLoops = 12;
+        if (seed.kind == MapKind::Manipulability)
+        {
+            info.measureName = "PoseQualityManipulability";
+            info.considerSelfDistance = true;
+            info.selfDistanceStatic = "Base";
+            info.selfDistanceAlpha = 0.5f;
+            info.selfDistanceBeta = 2.0f;
+        }
+        WorkspaceMap map(s, info);
+        for (int i = 0; i < 12; ++i)
+            map.set(Voxel{i % 3, (i / 3) % 3, i % 2, (i * 2) % 3, i % 3, (i / 2) % 2}, static_cast<std::uint8_t>(10 * i + 5));
+        const std::string bytes = serializeWorkspace(map, seed.version);
+        ASSERT_TRUE(parseWorkspace(bytes, seed.name).sameEntries(map));
+        const fs::path file = folder / seed.name;
+        if (writing)
+        {
+            fs::create_directories(folder);
+            std::ofstream(file, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+            continue;
+        }
+        std::ifstream in(file, std::ios::binary);
+        ASSERT_TRUE(in) << file << " is missing (SIMOX_WRITE_FUZZ_CORPUS=1 writes it)";
+        const std::string stored((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_EQ(stored, bytes) << file << " is not what the writer writes (SIMOX_WRITE_FUZZ_CORPUS=1 writes it again)";
+        ++compared;
+    }
+    if (!writing)
+    {
+        EXPECT_EQ(compared, 8);
+    }
 }

@@ -14,12 +14,9 @@ MeshLoader::~MeshLoader() = default;
 
 MeshFileHeader MeshFileHeader::read(const std::filesystem::path& path)
 {
+    if (const std::string why = whyNotARegularFile(path); !why.empty())
+        throw simox::Exception(path.string() + ": " + why);
     std::error_code error;
-    const auto status = std::filesystem::status(path, error);
-    if (!std::filesystem::exists(status))
-        throw simox::Exception(path.string() + ": mesh file does not exist");
-    if (!std::filesystem::is_regular_file(status))
-        throw simox::Exception(path.string() + ": " + whyNotARegularFile(path));
     MeshFileHeader header;
     header.path = path;
     header.fileSize = std::filesystem::file_size(path, error);

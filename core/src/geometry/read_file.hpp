@@ -2,6 +2,7 @@
 // Whole-file reading for the built-in loaders. Internal.
 
 #include <simox/core/exception.hpp>
+#include <simox/core/input_file.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -15,12 +16,8 @@ namespace simox::geometry::detail
 /// `mtllib` may give) is refused before it is opened, so that no read blocks or never ends.
 inline std::string readWholeFile(const std::filesystem::path& path)
 {
-    std::error_code error;
-    const auto status = std::filesystem::status(path, error);
-    if (!std::filesystem::exists(status))
-        throw simox::Exception(path.string() + ": no such file");
-    if (!std::filesystem::is_regular_file(status))
-        throw simox::Exception(path.string() + ": not a regular file");
+    if (const std::string why = whyNotARegularFile(path); !why.empty())
+        throw simox::Exception(path.string() + ": " + why);
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw simox::Exception(path.string() + ": cannot open the file");

@@ -1,4 +1,5 @@
 #include <simox/core/exception.hpp>
+#include <simox/core/input_file.hpp>
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -309,14 +310,13 @@ Config loadConfig(const ConfigSearch& search)
     std::vector<std::filesystem::path> read;
     auto merge = [&](const std::filesystem::path& file, bool required, const std::string& what)
     {
-        std::error_code error;
-        if (!std::filesystem::is_regular_file(file, error))
+        if (const std::string why = whyNotARegularFile(file); !why.empty())
         {
             if (required)
-                throw simox::Exception(what + " names " + file.string() +
-                                                          ", which is not a readable file");
+                throw simox::Exception(what + " names " + file.string() + ": " + why);
             return;
         }
+        std::error_code error;
         const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, error);
         if (std::find(read.begin(), read.end(), canonical) != read.end())
             return;

@@ -1,4 +1,5 @@
 #include <simox/core/exception.hpp>
+#include <simox/core/input_file.hpp>
 #include <algorithm>
 #include <array>
 #include <boost/dll/shared_library.hpp>
@@ -222,8 +223,8 @@ PluginInfo PluginRegistry::loadLibrary(const std::filesystem::path& file)
         return impl_->add(std::move(entry));
     };
 
-    if (!std::filesystem::is_regular_file(canonical))
-        return refuse("not a file");
+    if (std::string why = whyNotARegularFile(canonical); !why.empty())
+        return refuse(std::move(why));
     if (!hasElfHeader(canonical))
         return refuse("not a loadable library: the file is not a shared library (no ELF header)");
     // Checked before dlopen, which would map a cut-short file and die of SIGBUS reading it.

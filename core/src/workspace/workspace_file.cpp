@@ -3,12 +3,14 @@
 #include "../geometry/read_file.hpp"
 
 #include <simox/core/atomic_file.hpp>
+#include <simox/core/available_memory.hpp>
 #include <simox/core/exception.hpp>
-#include <simox/workspace/workspace_fill.hpp>
 
 #include <bzlib.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -19,6 +21,9 @@ namespace
 
 constexpr const char* kNotSet = "not set";
 constexpr const char* kSelfDistNotSet = "<not set>";
+/// The most bytes one byte of bzip2 data decodes to, with a margin: a stream of zeros, bzip2's
+/// best case, expands about 1.4 million times (1e9 zero bytes compress to 722).
+constexpr double kBzip2MostExpansion = 4.0e6;
 
 bool atLeast(FileVersion v, int major, int minor)
 {
@@ -378,7 +383,8 @@ std::string serializeWorkspace(const WorkspaceMap& map, FileVersion version)
     return std::move(w.out);
 }
 
-WorkspaceMap parseWorkspace(const std::string& bytes, const std::string& name, FileVersion* versionRead)
+WorkspaceMap parseWorkspace(const std::string& bytes, const std::string& name, FileVersion* versionRead,
+                            std::uint64_t memoryLimitBytes)
 {
     Reader in(bytes, name);
     std::size_t at = in.pos();
@@ -429,7 +435,7 @@ WorkspaceMap parseWorkspace(const std::string& bytes, const std::string& name, F
     at = in.pos();
     const float stepTr = in.f32("the translation step");
     const float stepRot = in.f32("the rotation step");
-    if (!(stepTr > 0) || !(stepRot > 0))
+    if (!(stepTr > 0) || !(stepRot > 0) || !std::isfinite(stepTr) || !std::isfinite(stepRot))
         in.fail("expected steps > 0, got " + std::to_string(stepTr) + " mm and " + std::to_string(stepRot) + " rad", at);
     at = in.pos();
     Voxel n;
@@ -453,9 +459,9 @@ WorkspaceMap parseWorkspace(const std::string& bytes, const std::string& name, F
     {
         s.minBounds[k] = in.f32("the bounds");
         s.maxBounds[k] = in.f32("the bounds");
-        if (!(s.minBounds[k] < s.maxBounds[k]))
-            in.fail("expected min < max in dimension " + std::to_string(k) + ", got " + std::to_string(s.minBounds[k]) +
-                        " and " + std::to_string(s.maxBounds[k]),
+        if (!(s.minBounds[k] < s.maxBounds[k]) || !std::isfinite(s.minBounds[k]) || !std::isfinite(s.maxBounds[k]))
+            in.fail("expected finite bounds with min < max in dimension " + std::to_string(k) + ", got " +
+                        std::to_string(s.minBounds[k]) + " and " + std::to_string(s.maxBounds[k]),
                     boundsAt + 8 * k);
     }
     for (std::size_t k = 0; k < 6; ++k)
@@ -485,9 +491,42 @@ WorkspaceMap parseWorkspace(const std::string& bytes, const std::string& name, F
         }
     }
     in.expect("DATA_START");
-    // The grid must fit in memory before anything is allocated.
-    const double needBytes = cells + double(n[0]) * n[1] * n[2] * 8.0;
-    const std::uint64_t have = availableMemoryBytes();
+    // Before anything is allocated: the data must be able to hold the grid (a short file cannot
+    // ask for gigabytes), and the grid must fit in memory.
+    const double xyzCells = double(n[0]) * n[1] * n[2];
+    const double dataBytes = double(bytes.size() - in.pos());
+    double mostCells = 0; // that the data can decode to
+    const char* layout = "";
+    if (atLeast(v, 2, 5))
+    {
+        mostCells = dataBytes * kBzip2MostExpansion;
+        layout = "bzip2 data";
+    }
+    else if (v.major == 2 && v.minor == 4)
+    {
+        mostCells = xyzCells * 4.0 <= dataBytes ? dataBytes / 2.0 * 255.0 : 0.0;
+        layout = "per-cell RLE blocks (at least 4 bytes per (x,y,z) cell)";
+    }
+    else if (atLeast(v, 1, 3))
+    {
+        mostCells = dataBytes / 2.0 * 255.0;
+        layout = "RLE data (at most 255 cells per 2 bytes)";
+    }
+    else
+    {
+        mostCells = dataBytes;
+        layout = "raw data (1 byte per cell)";
+    }
+    if (cells > mostCells)
+    {
+        char count[32];
+        std::snprintf(count, sizeof(count), "%.4g", cells);
+        in.fail(std::string("the grid of ") + count + " cells cannot be in the " +
+                    std::to_string(bytes.size() - in.pos()) + " bytes of " + layout + " that follow",
+                at);
+    }
+    const double needBytes = cells + xyzCells * 8.0;
+    const std::uint64_t have = memoryLimitBytes ? memoryLimitBytes : availableMemoryBytes();
     if (have && needBytes > double(have))
         in.fail("the grid of " + std::to_string(cells) + " cells would need " + std::to_string(needBytes / 1048576.0) +
                     " MiB, more than the " + std::to_string(double(have) / 1048576.0) + " MiB available",

@@ -493,19 +493,6 @@ std::uint64_t worstCaseFillBytes(const WorkspaceGridSpec& spec, int threads, Map
     return bytes > 1.8e19 ? ~0ull : static_cast<std::uint64_t>(bytes);
 }
 
-std::uint64_t availableMemoryBytes()
-{
-    std::ifstream in("/proc/meminfo");
-    std::string key;
-    std::uint64_t value = 0;
-    std::string unit;
-    while (in >> key >> value >> unit)
-        if (key == "MemAvailable:")
-            return value * 1024;
-    const long pages = sysconf(_SC_AVPHYS_PAGES), size = sysconf(_SC_PAGESIZE);
-    return pages > 0 && size > 0 ? std::uint64_t(pages) * std::uint64_t(size) : 0;
-}
-
 void checkMemory(const WorkspaceGridSpec& spec, int threads, MapKind kind, std::uint64_t limitBytes)
 {
     const std::uint64_t need = worstCaseFillBytes(spec, threads, kind);

@@ -6,6 +6,7 @@
 // ranks that share the blocks (FillRequest::shareIndex / shareCount).
 
 #include <simox/collision/collision_world.hpp>
+#include <simox/core/available_memory.hpp>
 #include <simox/core/export.hpp>
 #include <simox/kinematics/jacobian.hpp>
 #include <simox/workspace/manipulability.hpp>
@@ -127,7 +128,7 @@ SIMOX_CORE_EXPORT ParameterEstimate estimateParameters(const WorkspaceChain& cha
 /// Bytes a fill of `spec` could need at most with `threads` threads (the map plus a count grid
 /// per thread, every block allocated) and the bytes this machine has available (0: unknown).
 SIMOX_CORE_EXPORT std::uint64_t worstCaseFillBytes(const WorkspaceGridSpec& spec, int threads, MapKind kind);
-SIMOX_CORE_EXPORT std::uint64_t availableMemoryBytes();
+using simox::availableMemoryBytes; // simox/core/available_memory.hpp
 /// Throws simox::Exception saying how much memory the grid would need when that is more than
 /// available (or more than `limitBytes` when given).
 SIMOX_CORE_EXPORT void checkMemory(const WorkspaceGridSpec& spec, int threads, MapKind kind,
