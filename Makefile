@@ -42,8 +42,9 @@ asan:
 	$(MAKE) test PRESET=asan
 
 # ThreadSanitizer over the tests where many threads share one object (collision world, validity
-# checker, backends, planners): only their targets are built.
-TSAN_TESTS := test_collision_world test_collision_backends
+# checker, backends, the grasp planner's evaluation, the workspace fill): only their targets are
+# built, and only their tests whose names say Thread, Parallel or Validity run.
+TSAN_TESTS := test_collision_world test_collision_backends test_grasp_threads test_workspace
 tsan: deps
 	cmake --preset tsan
 	cmake --build build/tsan -j $(JOBS) --target $(TSAN_TESTS)

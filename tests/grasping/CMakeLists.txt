@@ -13,3 +13,5 @@ if(TARGET simox-mesh-loader-coin)
   add_dependencies(test_grasp_planner simox-mesh-loader-coin)
 endif()
 simox_add_test(test_grasp_set_file ENGINE_ONLY SOURCES test_grasp_set_file.cpp)
+# The planner on two threads, engine only: `make tsan` runs it (its name has "Thread").
+simox_add_test(test_grasp_threads ENGINE_ONLY SOURCES test_grasp_threads.cpp)

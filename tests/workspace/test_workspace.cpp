@@ -4,6 +4,8 @@
 // and ArmarIII's TorsoRightArm answering isReachable for poses of its own forward kinematics.
 #include "shared_data.hpp"
 
+#include <simox/collision/collision_world.hpp>
+#include <simox/collision/pqp_backend.hpp>
 #include <simox/core/exception.hpp>
 #include <simox/io/robot_reader.hpp>
 #include <simox/model/kinematics.hpp>
@@ -322,6 +324,46 @@ TEST(WorkspaceFill, SameSeedSameMapOnAnyNumberOfThreadsAndShares)
     WorkspaceMap other = planarMap(chain);
     fillReachability(chain, other, request);
     EXPECT_FALSE(maps[0].sameEntries(other));
+}
+
+// Two threads share one collision world for the self-collision check (and the progress callback,
+// which the fill serialises); the map, the counters and the rejected samples are those of one
+// thread. Small enough for `make tsan` (its name has "Thread").
+TEST(WorkspaceFill, TwoThreadsWithSelfCollisionChecksGiveTheMapOfOne)
+{
+    const auto model = io::loadRobotModel(SIMOX_PROJECT_DATA_DIR "/robots/demo_arm/demo_arm.xml", io::LoadOptions{});
+    WorkspaceChain chain = WorkspaceChain::make(model, "Arm", "", "Base");
+    chain.setCollisionCheck(
+        collision::CollisionWorldBuilder(std::make_shared<const collision::PqpBackend>()).setRobot(model).build(),
+        "ArmColModel", "HandColModel");
+    ASSERT_FALSE(chain.collisionPairs.empty());
+    const ParameterEstimate e = estimateParameters(chain, 2000, 1);
+    const WorkspaceGridSpec spec = WorkspaceGridSpec::make(100, 1.0f, e.minBounds, e.maxBounds);
+    FillRequest request;
+    request.samples = 3000;
+    request.seed = 21;
+    request.blockSize = 250;
+    request.checkSelfCollisions = true;
+    std::vector<WorkspaceMap> maps;
+    std::vector<FillResult> results;
+    int calls = 0;
+    for (int threads : {1, 2})
+    {
+        request.threads = threads;
+        request.progress = [&](const FillProgress& p) {
+            ++calls; // unsynchronised on purpose: the fill promises to serialise the calls
+            EXPECT_LE(p.samplesDone, p.samplesTotal);
+        };
+        WorkspaceMap map(spec, chain.describe(MapKind::Reachability));
+        results.push_back(fillReachability(chain, map, request));
+        maps.push_back(std::move(map));
+    }
+    EXPECT_EQ(results[0].posesAdded + results[0].failedSamples, 3000u);
+    EXPECT_GT(results[0].collisionConfigs, 0u) << "no sample was in self-collision: the check was not exercised";
+    EXPECT_EQ(results[0].posesAdded, results[1].posesAdded);
+    EXPECT_EQ(results[0].collisionConfigs, results[1].collisionConfigs);
+    EXPECT_TRUE(maps[0].sameEntries(maps[1]));
+    EXPECT_GT(maps[0].filledCells(), 0u);
 }
 
 TEST(WorkspaceManipulability, PlanarArmByHand)
