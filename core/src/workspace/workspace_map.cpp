@@ -16,10 +16,10 @@ namespace
 /// fmod-then-shift gave, without the fmod.
 double wrapTwoPi(double a)
 {
-    if (a >= 2.0 * M_PI || a <= -2.0 * M_PI) // fmod(+-2 pi, 2 pi) = 0
+    if (a >= 2.0 * M_PI || a <= -2.0 * M_PI) // fmod(+-2 pi, 2 pi) = 0 (rare: predicted)
         a = 0;
-    if (a < 0)
-        a += 2.0 * M_PI;
+    // Negative half of the time: added without a branch (a mispredicted one costs more).
+    a += double(a < 0) * (2.0 * M_PI);
     if (a >= 2.0 * M_PI)
         a = 0;
     return a;
