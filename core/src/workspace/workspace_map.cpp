@@ -47,8 +47,9 @@ Eigen::Vector3d hopfFromQuaternion(const Eigen::Matrix3d& rotation)
 /// atan2 to 1.6e-10 rad (2e6 random arguments against std::atan2; a tenth of a float's
 /// resolution of an angle): atan on [0, 1] as a * P(a^2), P of degree 10 fitted by least
 /// squares and evaluated by Estrin's scheme, the octant restored without branches (they would
-/// be mispredicted half of the time); the signs of zeros as atan2. Not for (0, 0).
-double atan2Fast(double y, double x)
+/// be mispredicted half of the time); the signs of zeros as atan2. Not for (0, 0). Inlined, so
+/// that the three calls of a conversion overlap.
+[[gnu::always_inline]] inline double atan2Fast(double y, double x)
 {
     static constexpr double c[11] = {0.99999999732852707,    -0.33333305359801024, 0.19999183184534119,
                                      -0.14274853203156271,   0.11030534828385216,  -0.087190326772775828,
@@ -66,9 +67,9 @@ double atan2Fast(double y, double x)
     return std::copysign(r, y);
 }
 
-} // namespace
-
-Eigen::Vector3d hopfFromRotation(const Eigen::Matrix3d& r)
+/// hopfFromRotation's body, for any 3x3 expression (a pose's linear() block without a copy).
+template <class Rotation>
+[[gnu::always_inline]] inline Eigen::Vector3d hopfFast(const Rotation& r)
 {
     // Straight from the matrix, without the quaternion (the query's and the fill's hot path):
     // with q = (w, x, y, z), (x + iy)(w - iz) = (R21 - i R20) / 2 and (x + iy)(w + iz) =
@@ -81,21 +82,14 @@ Eigen::Vector3d hopfFromRotation(const Eigen::Matrix3d& r)
     // and cos^2 = (1 + R22) / 2: as asin |x + iy|, better conditioned near pi/2.
     const double s = r(2, 0) * r(2, 0) + r(2, 1) * r(2, 1);
     if (!(s > 1e-10))
-        return hopfFromQuaternion(r);
+        return hopfFromQuaternion(Eigen::Matrix3d(r));
     return {wrapTwoPi(atan2Fast(-r(2, 0), r(2, 1))), wrapTwoPi(atan2Fast(r(0, 2), -r(1, 2))),
             atan2Fast(std::sqrt(std::max(0.0, 1.0 - r(2, 2))), std::sqrt(std::max(0.0, 1.0 + r(2, 2))))};
 }
 
-Eigen::Matrix3d rotationFromHopf(const Eigen::Vector3d& h)
-{
-    const double a = (h[0] + h[1]) / 2.0, b = (h[1] - h[0]) / 2.0;
-    Eigen::Quaterniond q(std::cos(b) * std::cos(h[2]), std::cos(a) * std::sin(h[2]), std::sin(a) * std::sin(h[2]),
-                         std::sin(b) * std::cos(h[2]));
-    q.normalize();
-    return q.toRotationMatrix();
-}
-
-Vector6f poseToVector(const Pose& pose, OrientationType type)
+/// poseToVector's body: inlined into the fill and WorkspaceMap::entry (an exported function is
+/// called through the PLT inside the library and never inlined).
+[[gnu::always_inline]] inline Vector6f poseToVectorInline(const Pose& pose, OrientationType type)
 {
     Vector6f x{};
     for (int i = 0; i < 3; ++i)
@@ -104,7 +98,7 @@ Vector6f poseToVector(const Pose& pose, OrientationType type)
     switch (type)
     {
     case OrientationType::Hopf:
-        o = hopfFromRotation(pose.linear());
+        o = hopfFast(pose.linear());
         break;
     case OrientationType::EulerXYZ:
         o = pose.linear().eulerAngles(0, 1, 2);
@@ -122,6 +116,27 @@ Vector6f poseToVector(const Pose& pose, OrientationType type)
     for (int i = 0; i < 3; ++i)
         x[static_cast<std::size_t>(3 + i)] = static_cast<float>(o[i]);
     return x;
+}
+
+} // namespace
+
+Eigen::Vector3d hopfFromRotation(const Eigen::Matrix3d& r)
+{
+    return hopfFast(r);
+}
+
+Eigen::Matrix3d rotationFromHopf(const Eigen::Vector3d& h)
+{
+    const double a = (h[0] + h[1]) / 2.0, b = (h[1] - h[0]) / 2.0;
+    Eigen::Quaterniond q(std::cos(b) * std::cos(h[2]), std::cos(a) * std::sin(h[2]), std::sin(a) * std::sin(h[2]),
+                         std::sin(b) * std::cos(h[2]));
+    q.normalize();
+    return q.toRotationMatrix();
+}
+
+Vector6f poseToVector(const Pose& pose, OrientationType type)
+{
+    return poseToVectorInline(pose, type);
 }
 
 Pose vectorToPose(const Vector6f& x, OrientationType type)
@@ -356,7 +371,7 @@ bool WorkspaceMap::sameEntries(const WorkspaceMap& other) const
 std::uint8_t WorkspaceMap::entry(const Pose& poseInBase) const
 {
     Voxel v;
-    if (!indexer_.voxelOf(poseToVector(poseInBase, spec_.orientation), v))
+    if (!indexer_.voxelOf(poseToVectorInline(poseInBase, spec_.orientation), v))
         return 0;
     const std::uint8_t* b = blocks_[indexer_.xyzIndex(v)].get();
     return b ? b[indexer_.orientationIndex(v)] : 0;
