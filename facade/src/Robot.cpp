@@ -1,6 +1,7 @@
 #include <VirtualRobot/CollisionDetection/CollisionModel.h>
 #include <VirtualRobot/EndEffector/EndEffector.h>
 #include <VirtualRobot/Nodes/RobotNodeFixed.h>
+#include <VirtualRobot/Nodes/RobotNodeMultiDof.h>
 #include <VirtualRobot/Nodes/RobotNodePrismatic.h>
 #include <VirtualRobot/Nodes/RobotNodeRevolute.h>
 #include <VirtualRobot/Robot.h>
@@ -50,6 +51,11 @@ Robot::Robot(std::shared_ptr<const simox::model::RobotModel> model)
             break;
         case simox::model::JointType::Fixed:
             node.reset(new RobotNodeFixed(*this, index));
+            break;
+        case simox::model::JointType::Planar:
+        case simox::model::JointType::Spherical:
+        case simox::model::JointType::Free:
+            node.reset(new RobotNodeMultiDof(*this, index));
             break;
         }
         if (n.visualization.hasMesh())
@@ -267,8 +273,9 @@ RobotConfigPtr Robot::getConfig() const
 {
     auto config = std::make_shared<RobotConfig>(self(), getName());
     for (NodeIndex n : model_->jointNodes())
-        config->setConfig(model_->node(n).name,
-                          static_cast<float>(simox::model::jointValue(*model_, data_, n)));
+        if (!simox::model::isMultiDof(model_->node(n).joint.type)) // a RobotConfig holds one value per joint
+            config->setConfig(model_->node(n).name,
+                              static_cast<float>(simox::model::jointValue(*model_, data_, n)));
     return config;
 }
 
@@ -402,7 +409,7 @@ std::string Robot::toString() const
 {
     std::ostringstream s;
     s << "Robot <" << getName() << "> type <" << getType() << ">: " << nodes_.size() << " nodes, "
-      << model_->nq() << " joints";
+      << model_->numberOfJoints() << " joints";
     if (!getFilename().empty())
         s << ", from " << getFilename();
     s << "\n";

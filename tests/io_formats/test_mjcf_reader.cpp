@@ -57,22 +57,27 @@ TEST(MjcfReader, WonikAllegroLoadsWithItsMeshes)
     EXPECT_NEAR((medial.inverse() * distal).translation().z(), 38.4, 1e-9);
 }
 
-TEST(MjcfReader, SceneIncludesTheHand)
+TEST(MjcfReader, SceneIncludesTheHandAndTheFreeObject)
 {
     SIMOX_REQUIRE_SHARED("data/mjcf/wonik_allegro/wonik_allegro/scene_right.xml");
     io::LoadOptions o;
     o.robotDescription = io::RobotDescription::Structure;
-    // The scene's object has a free joint, which the model cannot hold yet: the error says where.
-    try
-    {
-        io::loadRobotModel(sharedPath("data/mjcf/wonik_allegro/wonik_allegro/scene_right.xml"), o);
-        FAIL() << "a free joint was accepted";
-    }
-    catch (const simox::Exception& e)
-    {
-        EXPECT_NE(std::string(e.what()).find("scene_right.xml:24:"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("free"), std::string::npos) << e.what();
-    }
+    const auto model = io::loadRobotModel(sharedPath("data/mjcf/wonik_allegro/wonik_allegro/scene_right.xml"), o);
+    // The hand's 16 hinges and the object's <freejoint/> (3 + 4 values, 6 degrees of freedom).
+    const model::NodeIndex object = model->findNode("object");
+    ASSERT_NE(object, model::kNoIndex);
+    EXPECT_EQ(model->node(object).joint.type, model::JointType::Free);
+    EXPECT_EQ(model->numberOfJoints(), 17);
+    EXPECT_EQ(model->nq(), 16 + 7);
+    EXPECT_EQ(model->nv(), 16 + 6);
+    // At rest the object sits at its body pos (0, 0, 0.1) m; its values move it from there.
+    model::RobotData data(*model);
+    EXPECT_TRUE(data.globalPose(object).translation().isApprox(Eigen::Vector3d(0, 0, 100), 1e-12));
+    Eigen::VectorXd q(7);
+    q << 10, 20, 30, std::cos(0.25), 0, 0, std::sin(0.25); // 0.5 rad about z
+    model::setJointConfiguration(*model, data, object, q);
+    EXPECT_TRUE(data.globalPose(object).translation().isApprox(Eigen::Vector3d(10, 20, 130), 1e-12));
+    EXPECT_NEAR(Eigen::AngleAxisd(data.globalPose(object).linear()).angle(), 0.5, 1e-12);
 }
 
 TEST(MjcfReader, SeveralJointsInOneBodyEachAboutItsOwnPos)
@@ -119,7 +124,15 @@ TEST(MjcfReader, BadFilesSayFileAndLine)
     simox::test::TempDir dir;
     const std::vector<std::tuple<std::string, std::string, int>> cases = {
         {"<mujoco><include file=\"nowhere.xml\"/></mujoco>", "nowhere.xml", 1},
-        {"<mujoco>\n<worldbody><body name=\"a\">\n<joint type=\"ball\"/></body></worldbody></mujoco>", "ball", 3},
+        {"<mujoco>\n<worldbody><body name=\"a\"><body name=\"b\">\n<freejoint/></body></body></worldbody></mujoco>",
+         "only in a top-level body", 3},
+        {"<mujoco>\n<worldbody><body name=\"a\">\n<joint type=\"screw\"/></body></worldbody></mujoco>",
+         "expected hinge, slide, ball or free", 3},
+        {"<mujoco>\n<worldbody><body name=\"a\">\n<geom type=\"capsule\" size=\"0.01\" fromto=\"0 0 0 0 0 0\"/></body></worldbody></mujoco>",
+         "the two points coincide", 3},
+        {"<mujoco>\n<worldbody>\n<body name=\"a\" xyaxes=\"1 0 0 2 0 0\"/></worldbody></mujoco>", "parallel", 3},
+        {"<mujoco>\n<worldbody><body name=\"a\">\n<geom type=\"box\" size=\"1 1 1\" fromto=\"0 0 0 1 0 0\"/></body></worldbody></mujoco>",
+         "cylinders and capsules only", 3},
         {"<mujoco>\n<worldbody><body name=\"a\">\n<joint class=\"nope\"/></body></worldbody></mujoco>", "no such default class", 3},
         {"<mujoco>\n<worldbody><body name=\"a\" pos=\"0 nan 0\"/></worldbody></mujoco>", "finite numbers", 2},
         {"<mujoco>\n<worldbody><body name=\"a\">\n<geom type=\"mesh\" mesh=\"m\"/></body></worldbody></mujoco>", "no such <mesh>", 3},

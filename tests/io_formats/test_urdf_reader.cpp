@@ -24,6 +24,7 @@ struct SharedUrdf
     int movable; // non-fixed joints, mimic followers included
     std::size_t withVisual;
     std::size_t withCollision;
+    int planarVirtualJoints = 0; // from the SRDF beside the URDF: a planar joint on the root link
 };
 
 // Links, joints and the links with <visual>/<collision> as the files have them (README of each
@@ -36,7 +37,7 @@ const std::vector<SharedUrdf> kShared = {
     {"ur5/robots/ur_description/urdf/ur5_gripper.urdf", 11, 6, 7, 8},
     {"allegro_hand/robots/allegro_hand_description/urdf/allegro_right_hand.urdf", 21, 16, 21, 21},
     {"allegro_hand/robots/allegro_hand_description/urdf/allegro_left_hand.urdf", 21, 16, 21, 21},
-    {"pr2/robots/pr2_description/urdf/pr2.urdf", 82, 30, 0, 0},
+    {"pr2/robots/pr2_description/urdf/pr2.urdf", 82, 30, 0, 0, 1}, // pr2.srdf: world_joint, planar
 };
 
 io::LoadOptions fullOptions()
@@ -73,7 +74,8 @@ TEST(UrdfReader, EveryWhichSharedRobotLoadsWithItsMeshes)
         o.warnings = [&](const Warning& w) { warnings.push_back(w); };
         const auto model = io::loadRobotModel(file, o);
         EXPECT_EQ(model->numberOfNodes(), r.links);
-        EXPECT_EQ(model->nq(), r.movable);
+        EXPECT_EQ(model->numberOfJoints(), r.movable + r.planarVirtualJoints);
+        EXPECT_EQ(model->nq(), r.movable + 3 * r.planarVirtualJoints);
         EXPECT_EQ(model->filename(), file.lexically_normal().string());
         const std::size_t visuals = countTag(file, "link", "visual");
         const std::size_t collisions = countTag(file, "link", "collision");

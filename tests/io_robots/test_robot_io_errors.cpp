@@ -186,8 +186,8 @@ TEST(RobotIoErrors, UnknownAttributeOnRobotNode)
 
 TEST(RobotIoErrors, UnknownJointType)
 {
-    expectError(std::string(kHead) + "<RobotNode name='root'>\n<Joint type='spherical'/>\n</RobotNode>\n</Robot>\n",
-                3, "RobotNode of type 'spherical' nyi");
+    expectError(std::string(kHead) + "<RobotNode name='root'>\n<Joint type='universal'/>\n</RobotNode>\n</Robot>\n",
+                3, "RobotNode of type 'universal' nyi");
 }
 
 TEST(RobotIoErrors, PrismaticWithoutDirection)

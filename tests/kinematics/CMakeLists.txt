@@ -1,5 +1,5 @@
 simox_add_test(test_kinematics SOURCES test_jacobian.cpp test_ik.cpp test_hierarchical_ik.cpp test_joint_limits.cpp
-               test_argument_checks.cpp test_differential_ik_search.cpp)
+               test_argument_checks.cpp test_differential_ik_search.cpp test_multi_dof_joints.cpp)
 if(TARGET simox-ik-solver-lm)
   target_link_libraries(test_kinematics PRIVATE simox-ik-solver-lm)
   target_compile_definitions(test_kinematics PRIVATE SIMOX_HAVE_IK_LM=1)

@@ -83,7 +83,7 @@ int runConvert(int argc, char** argv)
         text = io::writeRobot(*model, data);
     simox::writeFileAtomically(out.string(), text);
     std::cout << "wrote " << out.string() << " (" << format << ", " << model->numberOfNodes() << " nodes, "
-              << model->nq() << " joints)\n";
+              << model->numberOfJoints() << " joints)\n";
     return 0;
 }
 

@@ -549,7 +549,7 @@ int runDemo(int argc, char** argv)
         std::printf(
             "\nrobot '%s' (type %s): %zu nodes, %d joints, %zu node sets, %zu end effectors\n",
             robot->getName().c_str(), robot->getType().c_str(), robot->getNumberOfRobotNodes(),
-            robot->model().nq(), robot->getRobotNodeSets().size(), robot->getEndEffectors().size());
+            robot->model().numberOfJoints(), robot->getRobotNodeSets().size(), robot->getEndEffectors().size());
         VirtualRobot::RobotNodeSetPtr rns = robot->getRobotNodeSet(rnsName);
         if (!rns)
             throw UsageError("demo: robot '" + robot->getName() + "' has no node set '" + rnsName +

@@ -73,6 +73,10 @@ int runFk(int argc, char** argv)
             throw UsageError("fk: the robot has no node '" + name + "'");
         if (model.node(node).jointIndex == model::kNoIndex)
             throw UsageError("fk: node '" + name + "' is fixed; it has no joint value");
+        if (model::isMultiDof(model.node(node).joint.type))
+            throw UsageError("fk: node '" + name + "' has a " + model::toString(model.node(node).joint.type) +
+                             " joint with " + std::to_string(model.node(node).joint.nq()) +
+                             " values; --set takes revolute and prismatic joints");
         model::setJointValue(model, robot->data(), node, value);
     }
 
@@ -88,7 +92,15 @@ int runFk(int argc, char** argv)
                 for (int c = 0; c < 4; ++c)
                     pose.push_back(m(r, c));
             nlohmann::json entry{{"name", model.node(i).name}, {"pose", pose}};
-            if (model.node(i).jointIndex != model::kNoIndex)
+            const model::Node& node = model.node(i);
+            if (node.jointIndex != model::kNoIndex && model::isMultiDof(node.joint.type))
+            {
+                nlohmann::json values = nlohmann::json::array(); // joint_configuration.hpp's layout
+                for (int k = 0; k < node.joint.nq(); ++k)
+                    values.push_back(data.q[node.jointIndex + k]);
+                entry["joint_values"] = values;
+            }
+            else if (node.jointIndex != model::kNoIndex)
                 entry["joint_value"] = model::jointValue(model, data, i);
             nodes.push_back(entry);
         }
@@ -105,7 +117,9 @@ int runFk(int argc, char** argv)
         const Eigen::Vector3d rpy = math::rotationToRpy(p.linear());
         std::cout << std::left << std::setw(32) << model.node(i).name << std::right << std::setprecision(4)
                   << std::setw(12);
-        if (model.node(i).jointIndex != model::kNoIndex)
+        if (model.node(i).jointIndex != model::kNoIndex && model::isMultiDof(model.node(i).joint.type))
+            std::cout << model::toString(model.node(i).joint.type);
+        else if (model.node(i).jointIndex != model::kNoIndex)
             std::cout << model::jointValue(model, data, i);
         else
             std::cout << "-";

@@ -10,6 +10,7 @@
 
 #include <simox/ik/ik_solver_plugin.hpp>
 #include <simox/ik/make_ik_problem.hpp>
+#include <simox/kinematics/jacobian.hpp>
 #include <simox/math/pose.hpp>
 #include <simox/plugin/plugin_discovery.hpp>
 
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <charconv>
 #include <iostream>
 #include <random>
@@ -126,8 +128,12 @@ int runIk(int argc, char** argv)
         std::mt19937_64 random(static_cast<std::uint64_t>(seed));
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         for (Eigen::Index i = 0; i < problem.seed.size(); ++i)
-            problem.seed[i] = problem.lowerLimits[i] +
-                              (problem.upperLimits[i] - problem.lowerLimits[i]) * unit(random);
+        {
+            const double span = problem.upperLimits[i] - problem.lowerLimits[i];
+            const double u = unit(random);
+            if (std::isfinite(span)) // a free joint's translation has no range: it keeps its value
+                problem.seed[i] = problem.lowerLimits[i] + span * u;
+        }
     }
     problem.positionTolerance = posTol;
     problem.orientationTolerance = rotTol;
@@ -163,8 +169,17 @@ int runIk(int argc, char** argv)
                   << result.orientationError << " rad\n";
         if (!result.message.empty())
             std::cout << result.message << '\n';
-        for (Eigen::Index i = 0; i < result.q.size(); ++i)
-            std::cout << "  " << model.node(set->nodes[static_cast<std::size_t>(i)]).name << " = " << result.q[i] << '\n';
+        // One value per column: a multi-DoF joint prints its chart (translation, rotation vector).
+        const kinematics::JointGroup group(model, set->nodes);
+        for (std::size_t i = 0; i < set->nodes.size() && result.q.size() == group.size(); ++i)
+        {
+            const Eigen::Index first = group.column[i];
+            const Eigen::Index end = i + 1 < set->nodes.size() ? group.column[i + 1] : group.size();
+            std::cout << "  " << model.node(set->nodes[i]).name << " =";
+            for (Eigen::Index k = first; k < end; ++k)
+                std::cout << ' ' << result.q[k];
+            std::cout << '\n';
+        }
     }
     return result.success ? 0 : 1;
 }

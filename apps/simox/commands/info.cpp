@@ -42,7 +42,8 @@ json robotJson(const VirtualRobot::Robot& robot)
 {
     const model::RobotModel& m = robot.model();
     json j{{"kind", "robot"}, {"type", m.type()}, {"name", robot.getName()}, {"file", m.filename()},
-           {"nodes", m.numberOfNodes()}, {"joints", m.nq()}, {"root", m.node(m.root()).name}};
+           {"nodes", m.numberOfNodes()}, {"joints", m.numberOfJoints()}, {"nq", m.nq()}, {"nv", m.nv()},
+           {"root", m.node(m.root()).name}};
     json joints = json::array();
     for (model::NodeIndex n : m.jointNodes())
     {
@@ -126,7 +127,7 @@ json sceneJson(const VirtualRobot::Scene& scene)
     for (const VirtualRobot::RobotPtr& r : scene.getRobots())
     {
         nodes += r->model().numberOfNodes();
-        joints += r->model().nq();
+        joints += r->model().numberOfJoints();
         json configs = json::array();
         for (const VirtualRobot::RobotConfigPtr& c : scene.getRobotConfigs(r))
             configs.push_back(c->getName());

@@ -77,6 +77,9 @@ std::vector<HandWorld::Reach> pairReach(const model::RobotModel& model,
         const model::Node& joint = model.node(k);
         if (!joint.joint.isMovable() || joint.jointIndex == model::kNoIndex)
             continue;
+        SIMOX_THROW_IF(model::isMultiDof(joint.joint.type),
+                       "grasping: node <" + joint.name + "> of the hand has a " + model::toString(joint.joint.type) +
+                           " joint (expected revolute and prismatic finger joints)");
         auto bodyReach = [&](collision::BodyIndex b)
         {
             const collision::Body& body = world.body(b);

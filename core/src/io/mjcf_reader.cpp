@@ -305,8 +305,32 @@ private:
             }
             return m;
         }
-        if (r.get("xyaxes") || r.get("zaxis"))
-            fail(e, "<" + e.name() + ">: xyaxes and zaxis orientations are not read yet; use quat, euler or axisangle");
+        if (r.get("xyaxes"))
+        {
+            // MuJoCo: the frame's x and y axes; y is made orthogonal to x, z = x cross y.
+            const std::vector<double> a = r.numbers("xyaxes", 6);
+            const Eigen::Vector3d x(a[0], a[1], a[2]);
+            Eigen::Vector3d y(a[3], a[4], a[5]);
+            if (x.norm() < 1e-12)
+                fail(e, "<" + e.name() + "> xyaxes: the x axis is the zero vector");
+            y -= y.dot(x.normalized()) * x.normalized();
+            if (y.norm() < 1e-12)
+                fail(e, "<" + e.name() + "> xyaxes: the y axis is parallel to the x axis");
+            Eigen::Matrix3d m;
+            m.col(0) = x.normalized();
+            m.col(1) = y.normalized();
+            m.col(2) = m.col(0).cross(m.col(1));
+            return m;
+        }
+        if (r.get("zaxis"))
+        {
+            // MuJoCo: the smallest rotation that takes (0, 0, 1) to the given z axis.
+            const std::vector<double> a = r.numbers("zaxis", 3);
+            const Eigen::Vector3d z(a[0], a[1], a[2]);
+            if (z.norm() < 1e-12)
+                fail(e, "<" + e.name() + "> zaxis is the zero vector");
+            return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), z).toRotationMatrix();
+        }
         return Eigen::Matrix3d::Identity();
     }
 
@@ -325,8 +349,8 @@ private:
         const std::string type = r.get("type").value_or("sphere");
         const bool visualOnly = r.get("contype").value_or("1") == "0" && r.get("conaffinity").value_or("1") == "0";
         simox::model::GeometrySpec& spec = visualOnly ? node.visualization : node.collision;
-        const simox::Pose at = pose(r);
-        const std::vector<double> size = r.someNumbers("size");
+        simox::Pose at = pose(r);
+        std::vector<double> size = r.someNumbers("size");
         auto need = [&](std::size_t n) {
             if (size.size() < n)
                 fail(e, "<geom type='" + type + "'> needs " + std::to_string(n) + " size numbers, got " +
@@ -340,6 +364,9 @@ private:
             q.rotate(Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX())); // z-up -> the model's y-up
             return q;
         };
+        if (r.get("fromto") && type != "cylinder" && type != "capsule")
+            fail(e, "<geom type='" + type + "' fromto=...>: fromto is read for cylinders and capsules only; give pos, "
+                    "size and an orientation");
         if (type == "box")
         {
             need(3);
@@ -355,7 +382,20 @@ private:
         else if (type == "cylinder" || type == "capsule")
         {
             if (r.get("fromto"))
-                fail(e, "<geom type='" + type + "' fromto=...> is not read yet; give pos, size and an orientation");
+            {
+                // MuJoCo: the axis runs from the first point to the second; size holds the radius
+                // only, and fromto replaces pos and the orientation.
+                const std::vector<double> f = r.numbers("fromto", 6);
+                const Eigen::Vector3d from(f[0], f[1], f[2]), to(f[3], f[4], f[5]);
+                if ((to - from).norm() < 1e-12)
+                    fail(e, "<geom type='" + type + "' fromto=...>: the two points coincide");
+                need(1);
+                size.resize(2);
+                size[1] = 0.5 * (to - from).norm();
+                at = simox::Pose::Identity();
+                at.translation() = 0.5 * (from + to) * kMm;
+                at.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), to - from).toRotationMatrix();
+            }
             need(2);
             const float radius = static_cast<float>(size[0] * kMm), half = static_cast<float>(size[1] * kMm);
             spec.primitives.push_back({simox::geometry::Cylinder{radius, 2 * half}, cylinderPose(at)});
@@ -415,7 +455,6 @@ private:
     /// Reads a body and its subtree; returns the name of the first node of its chain.
     std::string readBody(const Element& e, const std::string& parentClass, const std::string& parentName)
     {
-        (void)parentName;
         const std::string childClass = attributeOr(e, "childclass", parentClass);
         if (e.attributeExact("childclass") && !classes_.count(childClass))
             fail(e, "<body childclass='" + childClass + "'>: no such default class");
@@ -442,14 +481,22 @@ private:
             const Element& je = *joints[i];
             Resolved r = resolve(je, childClass);
             const std::string type = je.name() == "freejoint" ? "free" : r.get("type").value_or("hinge");
-            if (type == "ball" || type == "free")
-                fail(je, "<joint type='" + type + "'> of body '" + name +
-                             "': the model has no multi-dimensional joints yet (issue 16)");
-            if (type != "hinge" && type != "slide")
+            if (type != "hinge" && type != "slide" && type != "ball" && type != "free")
                 fail(je, "<joint type='" + type + "'>: expected hinge, slide, ball or free");
             simox::model::Joint joint;
             joint.name = attributeOr(je, "name", name + "_joint_" + std::to_string(i));
-            joint.type = type == "hinge" ? JointType::Revolute : JointType::Prismatic;
+            if (type == "ball" || type == "free")
+            {
+                // MuJoCo: a free joint moves the body from its pos/quat (its values here are
+                // relative to that frame), a ball joint rotates it about the joint's pos.
+                if (type == "free" && parentName != "world")
+                    fail(je, "<" + je.name() + "> of body '" + name +
+                                 "': a free joint is allowed only in a top-level body (a child of <worldbody>)");
+                joint.type = type == "free" ? JointType::Free : JointType::Spherical;
+                joint.limits = {0.0, 0.0, false};
+            }
+            else
+                joint.type = type == "hinge" ? JointType::Revolute : JointType::Prismatic;
             Eigen::Vector3d axis = r.get("axis") ? Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(r.numbers("axis", 3).data()))
                                                  : Eigen::Vector3d::UnitZ();
             if (axis.norm() < 1e-12)

@@ -286,9 +286,32 @@ void RobotReader::readJoint(const Element& e, Node& node)
         joint.type = JointType::Prismatic;
     else if (type == "fixed")
         joint.type = JointType::Fixed;
+    // This project's addition (docs/file-formats.md): the multi-DoF joints URDF and MJCF have.
+    else if (type == "planar")
+        joint.type = JointType::Planar;
+    else if (type == "spherical")
+        joint.type = JointType::Spherical;
+    else if (type == "free")
+        joint.type = JointType::Free;
     else
         fail(e, *typeAttribute, "RobotNode of type '" + typeAttribute->value +
-                                    "' nyi (attribute type of <Joint>; expected revolute, prismatic or fixed)");
+                                    "' nyi (attribute type of <Joint>; expected revolute, prismatic, fixed, "
+                                    "planar, spherical or free)");
+    if (simox::model::isMultiDof(joint.type))
+    {
+        for (const char* scalarOnly : {"offset", "initialValue"})
+            if (const Attribute* a = e.attribute(scalarOnly))
+                fail(e, *a, std::string("<Joint type='") + type + "'> of RobotNode <" + node.name + ">: '" +
+                                scalarOnly + "' is for revolute and prismatic joints (a " + type +
+                                " joint has several values and starts at its rest configuration)");
+        for (const auto& cp : e.children())
+            if (!cp->is("axis") && !cp->is("maxvelocity") && !cp->is("maxacceleration") && !cp->is("maxtorque"))
+                fail(*cp, "<" + cp->name() + "> in <Joint type='" + type + "'> of RobotNode <" + node.name +
+                              ">: expected <Axis> (planar: the plane's normal), <MaxVelocity>, <MaxAcceleration> or "
+                              "<MaxTorque>");
+        if (joint.type == JointType::Planar && !e.firstChild("Axis") && !e.firstChild("axis"))
+            fail(e, "<Joint type='planar'> of RobotNode <" + node.name + ">: expecting 'Axis' tag (the plane's normal)");
+    }
     joint.offset = numberOr(e, "offset", 0.0);
     joint.initialValue = numberOr(e, "initialvalue", 0.0);
     joint.name = attributeOr(e, "name", ""); // a URDF/MJCF joint's own name, kept by writeRobot
@@ -302,10 +325,10 @@ void RobotReader::readJoint(const Element& e, Node& node)
             Eigen::Vector3d axis(requireNumber(c, "x"), requireNumber(c, "y"), requireNumber(c, "z"));
             if (axis.norm() < 1e-9)
                 fail(c, "<Axis> of RobotNode <" + node.name + "> is the zero vector");
-            if (joint.type == JointType::Revolute)
+            if (joint.type == JointType::Revolute || joint.type == JointType::Planar)
                 joint.axis = axis.normalized();
             else
-                warn(warnings_, c, "<Axis> is only used by revolute joints (RobotNode <" + node.name + ">)");
+                warn(warnings_, c, "<Axis> is only used by revolute and planar joints (RobotNode <" + node.name + ">)");
         }
         else if (c.is("translationdirection"))
         {
@@ -400,7 +423,7 @@ void RobotReader::readJoint(const Element& e, Node& node)
         if (joint.type == JointType::Prismatic)
             warn(warnings_, e, "Prismatic joint of RobotNode <" + node.name +
                                    "> has no <Limits>: limits are [-pi, pi] mm as in Simox");
-        if (joint.type == JointType::Fixed)
+        if (joint.type == JointType::Fixed || simox::model::isMultiDof(joint.type))
             joint.limits = {0.0, 0.0, false};
     }
 }

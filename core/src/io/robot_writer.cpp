@@ -206,6 +206,22 @@ void writeJoint(std::ostringstream& out, const simox::model::Node& node, double 
     out << indent << "<Joint" << quoted("type", simox::model::toString(j.type));
     if (!j.name.empty())
         out << quoted("name", j.name);
+    if (simox::model::isMultiDof(j.type))
+    {
+        // This project's addition to Simox XML (docs/file-formats.md): no limits, no offset, and
+        // the rest configuration (identity) as the initial one.
+        out << ">\n";
+        if (j.type == JointType::Planar)
+            out << indent << "    <Axis" << vectorAttributes(j.axis) << "/>\n";
+        if (j.maxVelocity >= 0)
+            out << indent << "    <MaxVelocity" << quotedNum("value", j.maxVelocity) << "/>\n";
+        if (j.maxAcceleration >= 0)
+            out << indent << "    <MaxAcceleration" << quotedNum("value", j.maxAcceleration) << "/>\n";
+        if (j.maxTorque >= 0)
+            out << indent << "    <MaxTorque" << quotedNum("value", j.maxTorque) << "/>\n";
+        out << indent << "</Joint>\n";
+        return;
+    }
     if (j.offset != 0.0)
         out << quotedNum("offset", j.offset);
     out << quotedNum("initialValue", q) << ">\n";

@@ -46,12 +46,12 @@ public:
             if (cp->name() == "group")
                 groups_[requireAttribute(*cp, "name").value] = cp.get();
             else if (cp->name() == "virtual_joint")
+                addVirtualJoint(*cp);
+            else if (cp->name() == "passive_joint")
             {
-                // The joint from the world to the root link (the model's base pose): a group that
-                // names it means the link it carries.
-                const std::string child = requireAttribute(*cp, "child_link").value;
-                if (haveLink(*cp, child))
-                    childOfJoint_[requireAttribute(*cp, "name").value] = child;
+                const std::string node = jointNode(*cp, requireAttribute(*cp, "name").value);
+                if (!node.empty())
+                    passive_.insert(node);
             }
         for (const auto& cp : robot->children())
             if (cp->name() == "group_state")
@@ -69,6 +69,37 @@ public:
     }
 
 private:
+    /// The joint from the world frame to the root link: a floating or planar one is carried by
+    /// the root link's node (a free or planar joint named like the virtual joint), so that IK and
+    /// node sets can move the base; a fixed one is the base pose. A group that names it means
+    /// the root link.
+    void addVirtualJoint(const Element& e)
+    {
+        const std::string name = requireAttribute(e, "name").value;
+        const std::string child = requireAttribute(e, "child_link").value;
+        const Attribute& type = requireAttribute(e, "type");
+        if (type.value != "fixed" && type.value != "floating" && type.value != "planar")
+            fail(e, type, "SRDF virtual joint '" + name + "' has type '" + type.value +
+                              "' (expected fixed, floating or planar)");
+        if (!haveLink(e, child))
+            return;
+        childOfJoint_[name] = child;
+        if (type.value == "fixed")
+            return;
+        if (child != builder_.rootName())
+        {
+            warn(options_.warnings, e, "SRDF virtual joint '" + name + "': child link '" + child +
+                                           "' is not the URDF's root link '" + builder_.rootName() + "': ignored");
+            return;
+        }
+        simox::model::Joint& joint = nodeByName_[child]->node.joint;
+        joint = simox::model::Joint{};
+        joint.name = name;
+        joint.type = type.value == "floating" ? simox::model::JointType::Free : simox::model::JointType::Planar;
+        joint.axis = Eigen::Vector3d::UnitZ(); // MoveIt's planar virtual joint moves in the x-y plane
+        joint.limits = {0.0, 0.0, false};
+    }
+
     /// The node a joint or link name of the SRDF means; "" (with a warning) when there is none.
     std::string jointNode(const Element& e, const std::string& joint)
     {
@@ -153,6 +184,13 @@ private:
         // one chain (a group of several parts has no single chain; the robot's root and last node).
         if (!(e.children().size() == 1 && e.children().front()->name() == "chain"))
             set.kinematicRoot.clear(), set.tcp.clear();
+        // Passive joints are not actuated: left out of a group with other joints, so that an IK
+        // or a planner on the node set does not move them. A group of passive joints only keeps
+        // them (PR2's "base", its passive planar virtual joint), or it would mean nothing.
+        const auto active = std::remove_if(set.nodeNames.begin(), set.nodeNames.end(),
+                                           [&](const std::string& n) { return passive_.count(n) > 0; });
+        if (active != set.nodeNames.begin())
+            set.nodeNames.erase(active, set.nodeNames.end());
         if (set.nodeNames.empty())
         {
             warn(options_.warnings, e, "SRDF group '" + set.name + "' has no node of the URDF: no node set");
@@ -232,6 +270,7 @@ private:
     std::map<std::string, std::string> parentOfLink_;
     std::map<std::string, RobotModelBuilder::NodeEntry*> nodeByName_;
     std::map<std::string, const Element*> groups_;
+    std::set<std::string> passive_; ///< nodes of <passive_joint>s
     std::map<std::string, std::vector<simox::model::ConfigurationSpec>> states_;
 };
 } // namespace

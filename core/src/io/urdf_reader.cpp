@@ -488,9 +488,13 @@ private:
             return;
         }
         if (type == "floating" || type == "planar")
-            fail(e, *typeAttribute,
-                 "joint '" + j.name + "' of type " + type +
-                     ": the model has no multi-dimensional joints yet (issue 16); make it fixed or remove it");
+        {
+            // Multi-DoF joints have no scalar limits (URDF ignores <limit> on them too).
+            joint.type = type == "floating" ? JointType::Free : JointType::Planar;
+            joint.axis = axis; // planar: the plane's normal
+            joint.limits = {0.0, 0.0, false};
+            return;
+        }
         fail(e, *typeAttribute, "joint '" + j.name + "' has unknown type '" + type +
                                     "' (expected revolute, continuous, prismatic, fixed, floating or planar)");
     }

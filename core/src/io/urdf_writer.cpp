@@ -153,10 +153,16 @@ std::string writeUrdf(const simox::model::RobotModel& model, const UrdfWriteOpti
         const simox::model::Joint& j = n.joint;
         // q_eff = q + offset: the offset's motion goes into the origin (same axis, so it commutes).
         simox::Pose at = n.localTransform;
-        if (j.isMovable() && j.offset != 0.0)
+        if (j.isMovable() && !simox::model::isMultiDof(j.type) && j.offset != 0.0)
             at = at * simox::model::jointMotion(j, 0.0);
+        if (j.type == JointType::Spherical)
+            throw simox::Exception(n.sourceFile, n.sourceLine,
+                                   "writeUrdf: node <" + n.name + "> has a spherical (ball) joint, which URDF does not have "
+                                   "(write Simox XML instead)");
         const char* type = j.type == JointType::Fixed           ? "fixed"
                            : j.type == JointType::Prismatic     ? "prismatic"
+                           : j.type == JointType::Planar        ? "planar"
+                           : j.type == JointType::Free          ? "floating"
                            : j.limits.limitless                 ? "continuous"
                                                                 : "revolute";
         out << "  <joint" << xmlAttribute("name", jointName(n)) << xmlAttribute("type", type) << ">\n"
@@ -164,7 +170,9 @@ std::string writeUrdf(const simox::model::RobotModel& model, const UrdfWriteOpti
             << "/>\n"
             << "    <child" << xmlAttribute("link", n.name) << "/>\n"
             << origin(at, "    ");
-        if (j.isMovable())
+        if (j.type == JointType::Planar)
+            out << "    <axis" << xmlAttribute("xyz", triple(j.axis.normalized(), false)) << "/>\n";
+        if (j.isMovable() && !simox::model::isMultiDof(j.type))
         {
             // Prismatic: the model moves q * axis (axis as written); URDF q * unit axis, in metres.
             const double length = j.type == JointType::Prismatic ? j.axis.norm() : 1.0;

@@ -21,11 +21,12 @@ IkChain::IkChain(const IkProblem& problem) : problem_(problem)
                               std::to_string(problem.seed.size()));
     if (problem.model)
     {
-        SIMOX_THROW_IF(!problem.data || problem.tcp == model::kNoIndex ||
-                                  static_cast<Eigen::Index>(problem.jointNodes.size()) != n,
-                              "IK problem: the engine view needs data, a tcp and " + std::to_string(n) +
-                                  " joint nodes");
+        SIMOX_THROW_IF(!problem.data || problem.tcp == model::kNoIndex,
+                       "IK problem: the engine view needs data and a tcp");
         group_ = kinematics::JointGroup(*problem.model, problem.jointNodes);
+        SIMOX_THROW_IF(group_.size() != n, "IK problem: the engine view needs joint nodes with " + std::to_string(n) +
+                                               " values (one per revolute or prismatic joint, nv per multi-DoF "
+                                               "joint), got " + std::to_string(group_.size()));
         data_ = *problem.data;
         data_.enforceJointLimits = false; // the solvers clamp themselves
         wraps_ = group_.wraps;
@@ -41,7 +42,11 @@ Eigen::VectorXd IkChain::seed() const
 {
     if (problem_.seed.size() == dof())
         return problem_.seed;
-    return 0.5 * (problem_.lowerLimits + problem_.upperLimits);
+    Eigen::VectorXd middle = 0.5 * (problem_.lowerLimits + problem_.upperLimits);
+    for (Eigen::Index i = 0; i < middle.size(); ++i)
+        if (!std::isfinite(middle[i])) // an unbounded value (a free joint's translation) starts at 0
+            middle[i] = 0.0;
+    return middle;
 }
 
 void IkChain::setQ(const Eigen::VectorXd& q)
@@ -84,6 +89,8 @@ void IkChain::jacobian(Eigen::MatrixXd& out)
 
 void IkChain::clampToLimits(Eigen::VectorXd& q) const
 {
+    if (problem_.model)
+        group_.wrapRotationVectors(q);
     for (Eigen::Index i = 0; i < dof(); ++i)
         q[i] = model::limitJointValue(q[i], problem_.lowerLimits[i], problem_.upperLimits[i],
                                       wraps_[static_cast<std::size_t>(i)]);

@@ -2,12 +2,14 @@
 #include "../model/sin_cos.hpp"
 
 #include <simox/kinematics/jacobian.hpp>
+#include <simox/model/joint_configuration.hpp>
 #include <simox/model/kinematics.hpp>
 
 #include <simox/core/exception.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace simox::kinematics
@@ -69,6 +71,11 @@ JointGroup::UpdateStep makeUpdateStep(const model::RobotModel& model, NodeIndex 
     case model::JointType::Prismatic:
         step.motion = Motion::Prismatic;
         break;
+    case model::JointType::Planar:
+    case model::JointType::Spherical:
+    case model::JointType::Free:
+        step.motion = Motion::General; // the caller sets `general`
+        break;
     case model::JointType::Revolute:
         step.motion = Motion::AxisAligned;
         // Same column pairs as the model's update: z mixes 0/1, x mixes 1/2, y mixes 2/0.
@@ -86,8 +93,8 @@ JointGroup::UpdateStep makeUpdateStep(const model::RobotModel& model, NodeIndex 
 }
 
 // global = parent * local * motion(q), with the shortcuts prepared in the step.
-inline void applyUpdateStep(const JointGroup::UpdateStep& step, const model::RobotData& data, const Pose& parent,
-                            Pose& out)
+inline void applyUpdateStep(const JointGroup& group, const JointGroup::UpdateStep& step,
+                            const model::RobotData& data, const Pose& parent, Pose& out)
 {
     const auto P = parent.linear();
     if (step.permutation[0] >= 0)
@@ -125,6 +132,10 @@ inline void applyUpdateStep(const JointGroup::UpdateStep& step, const model::Rob
     case Motion::Prismatic:
         out.translation() += out.linear() * (step.axis * (data.q[step.q] + step.offset));
         return;
+    case Motion::General:
+        out = out * model::jointMotion(group.multiDofJoints[static_cast<std::size_t>(step.general)],
+                                       data.q.data() + step.q);
+        return;
     }
 }
 
@@ -133,24 +144,53 @@ inline void applyUpdateStep(const JointGroup::UpdateStep& step, const model::Rob
 JointGroup::JointGroup(const model::RobotModel& model, std::vector<NodeIndex> groupNodes)
     : nodes(std::move(groupNodes))
 {
-    const Eigen::Index n = size();
     qIndex.resize(nodes.size(), model::kNoIndex);
-    lo = Eigen::VectorXd::Zero(n);
-    hi = Eigen::VectorXd::Zero(n);
-    wraps.assign(nodes.size(), false);
-    std::vector<NodeIndex> movable;
+    column.resize(nodes.size(), 0);
+    type.resize(nodes.size(), model::JointType::Fixed);
+    Eigen::Index columns = 0;
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
         SIMOX_THROW_IF(nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= model.numberOfNodes(),
                               "JointGroup: node index " + std::to_string(nodes[i]) + " out of range");
+        column[i] = columns;
+        const model::Joint& joint = model.node(nodes[i]).joint;
+        type[i] = joint.type;
+        columns += model::isMultiDof(joint.type) ? joint.nv() : 1;
+    }
+    lo = Eigen::VectorXd::Zero(columns);
+    hi = Eigen::VectorXd::Zero(columns);
+    wraps.assign(static_cast<std::size_t>(columns), false);
+    std::vector<NodeIndex> movable;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
         const model::Node& node = model.node(nodes[i]);
         qIndex[i] = node.jointIndex;
         if (node.jointIndex == model::kNoIndex)
             continue;
-        const auto k = static_cast<Eigen::Index>(i);
-        lo[k] = node.joint.limits.lo;
-        hi[k] = node.joint.limits.hi;
-        wraps[i] = model::coversFullTurn(node.joint);
+        const Eigen::Index k = column[i];
+        const double inf = std::numeric_limits<double>::infinity();
+        switch (node.joint.type)
+        {
+        case model::JointType::Planar:
+            lo.segment<2>(k).setConstant(-inf), hi.segment<2>(k).setConstant(inf);
+            lo[k + 2] = -M_PI, hi[k + 2] = M_PI;
+            wraps[static_cast<std::size_t>(k + 2)] = true;
+            break;
+        case model::JointType::Free:
+            lo.segment<3>(k).setConstant(-inf), hi.segment<3>(k).setConstant(inf);
+            lo.segment<3>(k + 3).setConstant(-M_PI), hi.segment<3>(k + 3).setConstant(M_PI);
+            rotationColumns.push_back(k + 3);
+            break;
+        case model::JointType::Spherical:
+            lo.segment<3>(k).setConstant(-M_PI), hi.segment<3>(k).setConstant(M_PI);
+            rotationColumns.push_back(k);
+            break;
+        default:
+            lo[k] = node.joint.limits.lo;
+            hi[k] = node.joint.limits.hi;
+            wraps[static_cast<std::size_t>(k)] = model::coversFullTurn(node.joint);
+        }
+        hasMultiDof = hasMultiDof || model::isMultiDof(node.joint.type);
         if (!node.joint.propagations.empty())
             hasPropagation = true;
         movable.push_back(nodes[i]);
@@ -167,14 +207,33 @@ JointGroup::JointGroup(const model::RobotModel& model, std::vector<NodeIndex> gr
     }
     for (NodeIndex root : updateRoots)
         for (NodeIndex i = root; i < model.node(root).subtreeEnd; ++i)
+        {
             updateSteps.push_back(makeUpdateStep(model, i));
+            if (updateSteps.back().motion == UpdateStep::Motion::General)
+            {
+                updateSteps.back().general = static_cast<std::int16_t>(multiDofJoints.size());
+                multiDofJoints.push_back(model.node(i).joint);
+            }
+        }
 }
 
 void JointGroup::getValues(const model::RobotData& data, Eigen::VectorXd& out) const
 {
     out.resize(size());
     for (std::size_t i = 0; i < nodes.size(); ++i)
-        out[static_cast<Eigen::Index>(i)] = qIndex[i] == model::kNoIndex ? 0.0 : data.q[qIndex[i]];
+    {
+        const Eigen::Index k = column[i];
+        if (qIndex[i] == model::kNoIndex)
+            out[k] = 0.0;
+        else if (!model::isMultiDof(type[i]))
+            out[k] = data.q[qIndex[i]];
+        else
+        {
+            model::Joint joint;
+            joint.type = type[i];
+            model::configurationToChart(joint, data.q.data() + qIndex[i], out.data() + k);
+        }
+    }
 }
 
 void JointGroup::setValues(const model::RobotModel& model, model::RobotData& data,
@@ -186,43 +245,85 @@ void JointGroup::setValues(const model::RobotModel& model, model::RobotData& dat
                                      data.globalPoses.size(), model.numberOfNodes());
     if (hasPropagation)
     {
-        model::setJointValues(model, data, nodes, values);
+        model::setJointValues(model, data, nodes, hasMultiDof ? configurationValues(model, values) : values);
         return;
     }
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
         if (qIndex[i] == model::kNoIndex)
             continue;
-        const double v = values[static_cast<Eigen::Index>(i)];
-        data.q[qIndex[i]] = data.enforceJointLimits ? model::applyJointLimits(model.node(nodes[i]).joint, v) : v;
+        const model::Joint& joint = model.node(nodes[i]).joint;
+        const double* v = values.data() + column[i];
+        if (model::isMultiDof(joint.type))
+            model::chartToConfiguration(joint, v, data.q.data() + qIndex[i]);
+        else
+            data.q[qIndex[i]] = data.enforceJointLimits ? model::applyJointLimits(joint, *v) : *v;
     }
     for (const UpdateStep& step : updateSteps)
     {
         const Pose& parent = step.parent == model::kNoIndex ? data.basePose : data.globalPoses[static_cast<std::size_t>(step.parent)];
-        applyUpdateStep(step, data, parent, data.globalPoses[static_cast<std::size_t>(step.node)]);
+        applyUpdateStep(*this, step, data, parent, data.globalPoses[static_cast<std::size_t>(step.node)]);
+    }
+}
+
+Eigen::VectorXd JointGroup::configurationValues(const model::RobotModel& model, const Eigen::VectorXd& values) const
+{
+    Eigen::Index total = 0;
+    for (NodeIndex n : nodes)
+        total += model::isMultiDof(model.node(n).joint.type) ? model.node(n).joint.nq() : 1;
+    Eigen::VectorXd out(total);
+    Eigen::Index at = 0;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+        const model::Joint& joint = model.node(nodes[i]).joint;
+        if (model::isMultiDof(joint.type))
+        {
+            model::chartToConfiguration(joint, values.data() + column[i], out.data() + at);
+            at += joint.nq();
+        }
+        else
+            out[at++] = values[column[i]];
+    }
+    return out;
+}
+
+void JointGroup::wrapRotationVectors(Eigen::VectorXd& values) const
+{
+    for (Eigen::Index k : rotationColumns)
+    {
+        const double angle = values.segment<3>(k).norm();
+        if (angle > M_PI && std::isfinite(angle))
+            values.segment<3>(k) *= std::remainder(angle, 2.0 * M_PI) / angle;
     }
 }
 
 void JointGroup::clampToLimits(Eigen::VectorXd& values) const
 {
-    for (Eigen::Index i = 0; i < size(); ++i)
-        if (qIndex[static_cast<std::size_t>(i)] != model::kNoIndex)
-            values[i] =
-                model::limitJointValue(values[i], lo[i], hi[i], wraps[static_cast<std::size_t>(i)]);
+    wrapRotationVectors(values); // first, so that the per-component bounds never cut a rotation
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+        if (qIndex[i] == model::kNoIndex)
+            continue;
+        for (Eigen::Index k = column[i]; k < column[i] + width(i); ++k)
+            values[k] = model::limitJointValue(values[k], lo[k], hi[k], wraps[static_cast<std::size_t>(k)]);
+    }
 }
 
 bool JointGroup::withinLimits(const Eigen::VectorXd& values, double tolerance) const
 {
-    for (Eigen::Index i = 0; i < size(); ++i)
+    for (std::size_t i = 0; i < nodes.size(); ++i)
     {
-        if (qIndex[static_cast<std::size_t>(i)] == model::kNoIndex)
+        if (qIndex[i] == model::kNoIndex)
             continue;
-        const double lower = lo[i] - tolerance, upper = hi[i] + tolerance;
-        double v = values[i];
-        if (wraps[static_cast<std::size_t>(i)])
-            v = model::wrapTowardsLimits(v, lower, upper);
-        if (!(v >= lower && v <= upper))
-            return false;
+        for (Eigen::Index k = column[i]; k < column[i] + width(i); ++k)
+        {
+            const double lower = lo[k] - tolerance, upper = hi[k] + tolerance;
+            double v = values[k];
+            if (wraps[static_cast<std::size_t>(k)])
+                v = model::wrapTowardsLimits(v, lower, upper);
+            if (!(v >= lower && v <= upper))
+                return false;
+        }
     }
     return true;
 }
@@ -244,6 +345,54 @@ inline void jointColumn(const model::Node& node, const Pose& nodePose, const Eig
     {
         linear = axis;
         angular.setZero();
+    }
+}
+
+// The nv columns of a multi-DoF joint at node n: derivatives by its chart values of a point `p`
+// attached below it (linear) and of the frame's orientation (angular, world coordinates).
+void multiDofColumns(const model::RobotModel& model, const model::RobotData& data, NodeIndex n,
+                     const Eigen::Vector3d& p, Eigen::Ref<Eigen::MatrixXd> linear, Eigen::Ref<Eigen::MatrixXd> angular)
+{
+    const model::Node& node = model.node(n);
+    const NodeIndex parent = node.parent;
+    const Pose& parentPose = parent == model::kNoIndex ? data.basePose : data.globalPose(parent);
+    const Eigen::Matrix3d frame = parentPose.linear() * node.localTransform.linear(); // before the motion
+    const Eigen::Vector3d lever = p - data.globalPose(n).translation();
+    const double* q = data.q.data() + node.jointIndex;
+    auto rotationColumns = [&](const double* quaternion, Eigen::Index first) {
+        model::Joint spherical;
+        spherical.type = model::JointType::Spherical;
+        Eigen::Vector3d phi;
+        model::configurationToChart(spherical, quaternion, phi.data());
+        const Eigen::Matrix3d w = frame * model::so3LeftJacobian(phi);
+        for (int k = 0; k < 3; ++k)
+        {
+            angular.col(first + k) = w.col(k);
+            linear.col(first + k) = w.col(k).cross(lever);
+        }
+    };
+    switch (node.joint.type)
+    {
+    case model::JointType::Planar:
+    {
+        Eigen::Vector3d e1, e2;
+        model::planarBasis(node.joint.axis, e1, e2);
+        linear.col(0) = frame * e1, angular.col(0).setZero();
+        linear.col(1) = frame * e2, angular.col(1).setZero();
+        const Eigen::Vector3d w = frame * node.joint.axis.normalized();
+        angular.col(2) = w, linear.col(2) = w.cross(lever);
+        return;
+    }
+    case model::JointType::Spherical:
+        rotationColumns(q, 0);
+        return;
+    case model::JointType::Free:
+        for (int k = 0; k < 3; ++k)
+            linear.col(k) = frame.col(k), angular.col(k).setZero();
+        rotationColumns(q + 3, 3);
+        return;
+    default:
+        return;
     }
 }
 
@@ -272,14 +421,19 @@ void computeJacobian(const model::RobotModel& model, const model::RobotData& dat
     const Eigen::Vector3d p = data.globalPose(tcp).translation();
     for (std::size_t i = 0; i < group.nodes.size(); ++i)
     {
-        const auto c = static_cast<Eigen::Index>(i);
+        const Eigen::Index c = group.column[i];
         const NodeIndex n = group.nodes[i];
+        const bool multi = model::isMultiDof(group.type[i]);
+        const Eigen::Index width = group.width(i);
         if (group.qIndex[i] == model::kNoIndex || !model.isAncestorOrSelf(n, tcp))
         {
-            out.col(c).setZero();
+            out.middleCols(c, width).setZero();
             continue;
         }
-        jointColumn(model.node(n), data.globalPose(n), p, out.col(c).head<3>(), out.col(c).tail<3>());
+        if (multi)
+            multiDofColumns(model, data, n, p, out.block(0, c, 3, width), out.block(3, c, 3, width));
+        else
+            jointColumn(model.node(n), data.globalPose(n), p, out.col(c).head<3>(), out.col(c).tail<3>());
     }
 }
 
@@ -288,16 +442,23 @@ void computePointJacobian(const model::RobotModel& model, const model::RobotData
 {
     checkJacobianArguments("computePointJacobian", model, data, group, body, 3, out);
     Eigen::Vector3d unusedAngular;
+    Eigen::Matrix<double, 3, 6> unusedAngularColumns;
     for (std::size_t i = 0; i < group.nodes.size(); ++i)
     {
-        const auto c = static_cast<Eigen::Index>(i);
+        const Eigen::Index c = group.column[i];
         const NodeIndex n = group.nodes[i];
+        const bool multi = model::isMultiDof(group.type[i]);
+        const Eigen::Index width = group.width(i);
         if (group.qIndex[i] == model::kNoIndex || !model.isAncestorOrSelf(n, body))
         {
-            out.col(c).setZero();
+            out.middleCols(c, width).setZero();
             continue;
         }
-        jointColumn(model.node(n), data.globalPose(n), pointGlobal, out.col(c).head<3>(), unusedAngular);
+        if (multi)
+            multiDofColumns(model, data, n, pointGlobal, out.middleCols(c, width),
+                            unusedAngularColumns.leftCols(width));
+        else
+            jointColumn(model.node(n), data.globalPose(n), pointGlobal, out.col(c).head<3>(), unusedAngular);
     }
 }
 

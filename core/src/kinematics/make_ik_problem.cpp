@@ -17,7 +17,7 @@ IkProblem makeIkProblem(const model::RobotModel& model, const model::RobotData& 
                         " nodes)");
     const kinematics::JointGroup group(model, nodes);
     IkProblem problem;
-    problem.dof = nodes.size();
+    problem.dof = static_cast<std::size_t>(group.size()); // columns: a multi-DoF joint has several
     problem.lowerLimits = group.lo;
     problem.upperLimits = group.hi;
     problem.model = &model;

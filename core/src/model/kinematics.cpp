@@ -1,6 +1,7 @@
 #include "argument_checks.hpp"
 #include "sin_cos.hpp"
 
+#include <simox/model/joint_configuration.hpp>
 #include <simox/model/kinematics.hpp>
 
 #include <simox/core/exception.hpp>
@@ -16,7 +17,7 @@ namespace
 
 // global = parentGlobal * local * motion(q): written out so that axis-aligned revolute joints
 // (the common case) cost one 3x3 product plus a column rotation.
-inline void composeGlobalPose(const Node& node, double q, const Pose& parentGlobal, Pose& out)
+inline void composeGlobalPose(const Node& node, const double* q, const Pose& parentGlobal, Pose& out)
 {
     // The 3x4 product written out: Eigen's product of two 3x3 blocks of 4x4 matrices is not
     // unrolled (a third of a planner's validity check went there).
@@ -34,7 +35,7 @@ inline void composeGlobalPose(const Node& node, double q, const Pose& parentGlob
         return;
     case JointType::Revolute:
     {
-        const double angle = q + joint.offset;
+        const double angle = *q + joint.offset;
         const Eigen::Vector3d& a = joint.axis;
         // Axis-aligned joints (the common case) mix two columns: about z columns 0 and 1, about
         // x columns 1 and 2, about y columns 2 and 0; a negative axis turns the other way.
@@ -60,7 +61,12 @@ inline void composeGlobalPose(const Node& node, double q, const Pose& parentGlob
         return;
     }
     case JointType::Prismatic:
-        out.translation() += out.linear() * (joint.axis * (q + joint.offset));
+        out.translation() += out.linear() * (joint.axis * (*q + joint.offset));
+        return;
+    case JointType::Planar:
+    case JointType::Spherical:
+    case JointType::Free:
+        out = out * jointMotion(joint, q);
         return;
     }
 }
@@ -85,7 +91,7 @@ void updateRange(const RobotModel& model, RobotData& data, NodeIndex first, Node
     for (NodeIndex i = first; i < end; ++i)
     {
         const Node& n = nodes[static_cast<std::size_t>(i)];
-        const double q = n.jointIndex == kNoIndex ? 0.0 : data.q[n.jointIndex];
+        const double* q = n.jointIndex == kNoIndex ? nullptr : data.q.data() + n.jointIndex;
         composeGlobalPose(n, q, parentPose(model, data, i), data.globalPoses[static_cast<std::size_t>(i)]);
     }
 }
@@ -96,6 +102,42 @@ inline double checkedValue(const RobotModel& model, NodeIndex node, double value
     if (std::isnan(value))
         throw simox::Exception("joint value of node <" + model.node(node).name + "> is NaN");
     return value;
+}
+
+// setJointValue and friends set one value: a planar, spherical or free joint has several.
+inline void requireScalarJoint(const char* function, const RobotModel& model, NodeIndex node)
+{
+    const Joint& joint = model.node(node).joint;
+    if (isMultiDof(joint.type))
+        throw simox::Exception(std::string(function) + ": node <" + model.node(node).name + "> has a " +
+                               toString(joint.type) + " joint with " + std::to_string(joint.nq()) +
+                               " values; set it with setJointConfiguration");
+}
+
+// A multi-DoF joint's values, checked and normalised, written into data.q.
+void assignConfiguration(const RobotModel& model, RobotData& data, NodeIndex node, const double* values)
+{
+    const Node& n = model.node(node);
+    double q[7];
+    for (int i = 0; i < n.joint.nq(); ++i)
+        q[i] = values[i];
+    try
+    {
+        normalizeConfiguration(n.joint, q);
+    }
+    catch (const simox::Exception& e)
+    {
+        throw simox::Exception("node <" + n.name + ">: " + e.what());
+    }
+    for (int i = 0; i < n.joint.nq(); ++i)
+        data.q[n.jointIndex + i] = q[i];
+}
+
+// Values a node takes in setJointValues: a multi-DoF joint's nq, one for every other node.
+inline Eigen::Index valueWidth(const RobotModel& model, NodeIndex node)
+{
+    const Joint& joint = model.node(node).joint;
+    return isMultiDof(joint.type) ? joint.nq() : 1;
 }
 
 // Sets a value (limits, propagation) without updating poses; records the touched nodes.
@@ -134,12 +176,9 @@ void updateTouched(const RobotModel& model, RobotData& data, std::vector<NodeInd
 
 Pose jointMotion(const Joint& joint, double q)
 {
-    Pose m = Pose::Identity();
-    if (joint.type == JointType::Revolute)
-        m.linear() = Eigen::AngleAxisd(q + joint.offset, joint.axis).toRotationMatrix();
-    else if (joint.type == JointType::Prismatic)
-        m.translation() = joint.axis * (q + joint.offset);
-    return m;
+    SIMOX_THROW_IF(isMultiDof(joint.type), std::string("jointMotion: a ") + toString(joint.type) +
+                                               " joint has several values; pass them all");
+    return jointMotion(joint, &q);
 }
 
 void forwardKinematics(const RobotModel& model, RobotData& data)
@@ -168,6 +207,7 @@ void setJointValue(const RobotModel& model, RobotData& data, NodeIndex node, dou
     const Node& n = model.node(node);
     if (n.jointIndex == kNoIndex)
         return;
+    requireScalarJoint("setJointValue", model, node);
     if (n.joint.propagations.empty())
     {
         checkedValue(model, node, value);
@@ -180,20 +220,63 @@ void setJointValue(const RobotModel& model, RobotData& data, NodeIndex node, dou
     updateTouched(model, data, touched);
 }
 
+void setJointConfiguration(const RobotModel& model, RobotData& data, NodeIndex node,
+                           const Eigen::Ref<const Eigen::VectorXd>& values)
+{
+    SIMOX_THROW_IF(node < 0 || static_cast<std::size_t>(node) >= model.numberOfNodes(),
+                   "setJointConfiguration: node index " + std::to_string(node) + " out of range");
+    checkData("setJointConfiguration", model, data);
+    const Node& n = model.node(node);
+    detail::checkArgumentSize("setJointConfiguration", ("values of node <" + n.name + ">").c_str(),
+                              values.size(), n.joint.nq());
+    if (!isMultiDof(n.joint.type))
+    {
+        if (n.jointIndex != kNoIndex)
+            setJointValue(model, data, node, values[0]);
+        return;
+    }
+    assignConfiguration(model, data, node, values.data());
+    updateRange(model, data, node, n.subtreeEnd);
+}
+
 void setJointValues(const RobotModel& model, RobotData& data, const std::vector<NodeIndex>& nodes,
                     const Eigen::VectorXd& values)
 {
-    SIMOX_THROW_IF(static_cast<Eigen::Index>(nodes.size()) != values.size(),
-                          "setJointValues: expected " + std::to_string(nodes.size()) +
-                              " values, got " + std::to_string(values.size()));
     checkData("setJointValues", model, data);
     // Everything is checked before anything is written, so a refused call changes nothing.
+    Eigen::Index expected = 0;
+    bool multiDof = false;
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
         SIMOX_THROW_IF(nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= model.numberOfNodes(),
                               "setJointValues: node index " + std::to_string(nodes[i]) + " out of range");
-        checkedValue(model, nodes[i], values[static_cast<Eigen::Index>(i)]);
+        multiDof = multiDof || isMultiDof(model.node(nodes[i]).joint.type);
+        expected += valueWidth(model, nodes[i]);
     }
+    SIMOX_THROW_IF(expected != values.size(), "setJointValues: expected " + std::to_string(expected) +
+                                                  " values, got " + std::to_string(values.size()));
+    if (multiDof)
+    {
+        RobotData checked = data; // normalising may refuse a value: write nothing until all pass
+        std::vector<NodeIndex> touched;
+        Eigen::Index at = 0;
+        for (NodeIndex node : nodes)
+        {
+            if (isMultiDof(model.node(node).joint.type))
+            {
+                assignConfiguration(model, checked, node, values.data() + at);
+                touched.push_back(node);
+            }
+            else
+                assignJointValue(model, checked, node, values[at], touched, 0);
+            at += valueWidth(model, node);
+        }
+        updateTouched(model, checked, touched);
+        data = std::move(checked);
+        return;
+    }
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        checkedValue(model, nodes[i], values[static_cast<Eigen::Index>(i)]);
     if (!model.hasPropagations() && !nodes.empty())
     {
         // Common case, without allocation: a chain whose topmost node's subtree holds the rest.
@@ -231,10 +314,13 @@ void setBasePose(const RobotModel& model, RobotData& data, const Pose& basePose)
 RobotData::RobotData(const RobotModel& model)
 {
     q = Eigen::VectorXd::Zero(model.nq());
-    for (int j = 0; j < model.nq(); ++j)
+    for (NodeIndex node : model.jointNodes())
     {
-        const Joint& joint = model.node(model.jointNodes()[static_cast<std::size_t>(j)]).joint;
-        q[j] = applyJointLimits(joint, joint.initialValue);
+        const Node& n = model.node(node);
+        if (isMultiDof(n.joint.type))
+            neutralConfiguration(n.joint, q.data() + n.jointIndex);
+        else
+            q[n.jointIndex] = applyJointLimits(n.joint, n.joint.initialValue);
     }
     forwardKinematics(model, *this);
 }

@@ -165,9 +165,13 @@ std::shared_ptr<const RobotModel> RobotModelBuilder::build(
         for (std::size_t c : childrenOf[e])
             n.children.push_back(indexOfEntry[c]);
         n.jointIndex = kNoIndex;
+        n.velocityIndex = kNoIndex;
         if (n.joint.isMovable())
         {
-            n.jointIndex = static_cast<JointIndex>(model->jointNodes_.size());
+            n.jointIndex = static_cast<JointIndex>(model->nq_);
+            n.velocityIndex = static_cast<JointIndex>(model->nv_);
+            model->nq_ += n.joint.nq();
+            model->nv_ += n.joint.nv();
             model->jointNodes_.push_back(static_cast<NodeIndex>(k));
         }
         model->nodeByName_.emplace(n.name, static_cast<NodeIndex>(k));
@@ -189,6 +193,13 @@ std::shared_ptr<const RobotModel> RobotModelBuilder::build(
             if (p.target == kNoIndex)
                 fail(n.sourceFile, n.sourceLine,
                      "RobotNode <" + n.name + ">: PropagateJointValue names unknown node <" + p.targetName + ">");
+            // A propagation copies one scalar value: a multi-DoF joint has no such value.
+            if (isMultiDof(n.joint.type) || isMultiDof(model->node(p.target).joint.type))
+                fail(n.sourceFile, n.sourceLine,
+                     "RobotNode <" + n.name + ">: PropagateJointValue between <" + n.name + "> and <" +
+                         p.targetName + ">: a " +
+                         toString(isMultiDof(n.joint.type) ? n.joint.type : model->node(p.target).joint.type) +
+                         " joint has several values and cannot propagate (expected revolute or prismatic joints)");
         }
 
     auto resolve = [&](const std::string& name, const std::string& file, int line, const std::string& what) {

@@ -2,7 +2,10 @@
 #include <simox/model/sensor.hpp>
 #include <simox/model/types.hpp>
 
+#include <simox/core/exception.hpp>
+
 #include <cmath>
+#include <string>
 
 namespace simox::model
 {
@@ -17,6 +20,12 @@ const char* toString(JointType type)
         return "revolute";
     case JointType::Prismatic:
         return "prismatic";
+    case JointType::Planar:
+        return "planar";
+    case JointType::Spherical:
+        return "spherical";
+    case JointType::Free:
+        return "free";
     }
     return "fixed";
 }
@@ -41,6 +50,8 @@ double applyJointLimits(const Joint& joint, double value)
 {
     if (joint.type == JointType::Fixed)
         return 0.0;
+    SIMOX_THROW_IF(isMultiDof(joint.type), std::string("applyJointLimits: a ") + toString(joint.type) +
+                                               " joint has several values; use normalizeConfiguration");
     const JointLimits& l = joint.limits;
     if (std::isnan(value))
         return (l.lo + l.hi) * 0.5;

@@ -205,6 +205,9 @@ std::size_t addRobot(SceneWorld& world, const std::string& name,
                               inBody.linear());
         appendShapes(body.shapes, collisionGeometry(node.collision, node.visualization), inBody,
                      body.type == BodyType::Dynamic);
+        SIMOX_THROW_IF(model::isMultiDof(node.joint.type),
+                       "physics: node <" + node.name + "> has a " + model::toString(node.joint.type) +
+                           " joint; the physics world simulates revolute and prismatic joints (robot roots are fixed)");
         if (node.joint.isMovable() && !root)
         {
             JointSpec joint;

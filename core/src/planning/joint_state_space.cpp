@@ -25,6 +25,10 @@ std::shared_ptr<const StateSpace> jointStateSpace(const model::RobotModel& model
         if (node.jointIndex == model::kNoIndex)
             throw Exception("jointStateSpace: expected joints, got the fixed node '" + node.name +
                             "' of robot '" + model.name() + "'");
+        if (model::isMultiDof(node.joint.type))
+            throw Exception("jointStateSpace: node '" + node.name + "' of robot '" + model.name() + "' has a " +
+                            model::toString(node.joint.type) +
+                            " joint (expected revolute and prismatic joints: one dimension per joint)");
         StateDimension dimension;
         dimension.name = node.name;
         dimension.wraps =

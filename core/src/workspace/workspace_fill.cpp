@@ -226,6 +226,11 @@ WorkspaceChain WorkspaceChain::make(std::shared_ptr<const model::RobotModel> mod
                         ")");
     }
     SIMOX_THROW_IF(set->nodes.empty(), "workspace: node set '" + nodeSet + "' is empty");
+    for (model::NodeIndex n : set->nodes)
+        SIMOX_THROW_IF(model::isMultiDof(model->node(n).joint.type),
+                       "workspace: node '" + model->node(n).name + "' of node set '" + nodeSet + "' has a " +
+                           model::toString(model->node(n).joint.type) +
+                           " joint (expected revolute and prismatic joints: a map samples each joint within its limits)");
     for (std::size_t i = 1; i < set->nodes.size(); ++i)
         if (!model->isAncestorOrSelf(set->nodes[i - 1], set->nodes[i]))
             throw Exception("workspace: node set '" + nodeSet + "' is not a kinematic chain: '" +

@@ -6,6 +6,8 @@
 #include <simox/kinematics/differential_ik.hpp>
 #include <simox/model/kinematics.hpp>
 
+#include <cmath>
+
 namespace VirtualRobot
 {
 namespace kin = simox::kinematics;
@@ -44,12 +46,16 @@ bool GenericIKSolver::solve(const Eigen::Matrix4f& globalPose, CartesianSelectio
     search.restart = [&](Eigen::VectorXd& q) { // a random configuration within the limits
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         q.resize(group.size());
-        for (Eigen::Index i = 0; i < group.size(); ++i)
+        for (std::size_t n = 0; n < group.nodes.size(); ++n)
         {
-            const auto fixed = translationalJoints_.find(group.nodes[static_cast<std::size_t>(i)]);
-            q[i] = fixed != translationalJoints_.end()
-                       ? fixed->second
-                       : group.lo[i] + (group.hi[i] - group.lo[i]) * unit(random_);
+            const auto fixed = translationalJoints_.find(group.nodes[n]);
+            for (Eigen::Index i = group.column[n]; i < group.column[n] + group.width(n); ++i)
+            {
+                const double span = group.hi[i] - group.lo[i];
+                q[i] = fixed != translationalJoints_.end() ? fixed->second
+                       : std::isfinite(span) ? group.lo[i] + span * unit(random_)
+                                             : 0.0; // a free joint's translation has no range
+            }
         }
     };
     search.accept = [&](const Eigen::VectorXd&) { // verified by a full forward kinematics pass

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 namespace simox::ik
 {
 
@@ -32,13 +34,17 @@ class SIMOX_CORE_EXPORT IkChain
     void clampToLimits(Eigen::VectorXd& q) const;
     /// True when joint i is revolute with a full-turn range (clampToLimits wraps it).
     bool wraps(Eigen::Index i) const { return wraps_[static_cast<std::size_t>(i)]; }
-    /// A uniform random configuration within the limits (u in [0,1) per joint).
+    /// A uniform random configuration within the limits (u in [0,1) per joint); a value without
+    /// a finite range (a free joint's translation) keeps its seed value.
     template <class Random> Eigen::VectorXd randomConfiguration(Random& random) const
     {
         Eigen::VectorXd q(dof());
         for (Eigen::Index i = 0; i < dof(); ++i)
-            q[i] = problem_.lowerLimits[i] + (problem_.upperLimits[i] - problem_.lowerLimits[i]) *
-                                                 (static_cast<double>(random() >> 11) * 0x1.0p-53);
+        {
+            const double span = problem_.upperLimits[i] - problem_.lowerLimits[i];
+            const double u = static_cast<double>(random() >> 11) * 0x1.0p-53;
+            q[i] = std::isfinite(span) ? problem_.lowerLimits[i] + span * u : seed()[i];
+        }
         return q;
     }
     /// The seed, or the middle of the limits when the problem has none.

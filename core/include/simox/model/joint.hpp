@@ -28,6 +28,51 @@ struct JointPropagation
     double factor = 1.0;
 };
 
+/// Values a joint of this type holds in RobotData::q (Pinocchio's nq).
+constexpr int configurationSize(JointType type)
+{
+    switch (type)
+    {
+    case JointType::Fixed:
+        return 0;
+    case JointType::Revolute:
+    case JointType::Prismatic:
+        return 1;
+    case JointType::Planar:
+        return 3;
+    case JointType::Spherical:
+        return 4;
+    case JointType::Free:
+        return 7;
+    }
+    return 0;
+}
+
+/// Degrees of freedom of a joint of this type: its velocity and Jacobian columns (Pinocchio's nv).
+constexpr int tangentSize(JointType type)
+{
+    switch (type)
+    {
+    case JointType::Fixed:
+        return 0;
+    case JointType::Revolute:
+    case JointType::Prismatic:
+        return 1;
+    case JointType::Planar:
+    case JointType::Spherical:
+        return 3;
+    case JointType::Free:
+        return 6;
+    }
+    return 0;
+}
+
+/// Planar, spherical and free joints: more than one value, no scalar limits, no propagation.
+constexpr bool isMultiDof(JointType type)
+{
+    return type == JointType::Planar || type == JointType::Spherical || type == JointType::Free;
+}
+
 /// The motion a node applies after its fixed transform.
 struct Joint
 {
@@ -36,10 +81,12 @@ struct Joint
     /// MJCF <joint>); "" for Simox XML, whose joints are called like their nodes.
     std::string name;
     /// Revolute: the unit rotation axis. Prismatic: the translation direction, as written
-    /// (Simox does not normalise it; the displacement is (q + offset) * axis).
+    /// (Simox does not normalise it; the displacement is (q + offset) * axis). Planar: the unit
+    /// normal of the plane (the rotation axis). Unused by spherical and free joints.
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
     /// Added to the joint value inside the kinematics: q_eff = q + offset.
     double offset = 0.0;
+    /// Revolute and prismatic joints only; multi-DoF joints are unbounded (a planar angle wraps).
     JointLimits limits;
     double initialValue = 0.0;
     double maxVelocity = -1.0;     ///< m/s or rad/s; -1 unset
@@ -51,6 +98,8 @@ struct Joint
     Eigen::Vector3d visualizationScaleFactor = Eigen::Vector3d::Zero();
 
     bool isMovable() const { return type != JointType::Fixed; }
+    int nq() const { return configurationSize(type); }
+    int nv() const { return tangentSize(type); }
 };
 
 // The one joint-limit rule of the library. Every caller (setting joint values, the joint groups

@@ -13,7 +13,8 @@
 namespace simox::model
 {
 
-/// The motion of a joint at value q (offset included): rotation about or translation along the axis.
+/// The motion of a revolute or prismatic joint at value q (offset included); multi-DoF joints
+/// take all their values (joint_configuration.hpp's jointMotion).
 SIMOX_CORE_EXPORT Pose jointMotion(const Joint& joint, double q);
 
 /// Recomputes every node's global pose from data.q and data.basePose (a data without poses yet
@@ -24,15 +25,23 @@ SIMOX_CORE_EXPORT void forwardKinematics(const RobotModel& model, RobotData& dat
 SIMOX_CORE_EXPORT void updateSubtree(const RobotModel& model, RobotData& data, NodeIndex node);
 
 /// Sets one joint (limits applied unless data.enforceJointLimits is false, propagations
-/// followed) and updates the affected subtrees. Setting a fixed node does nothing.
+/// followed) and updates the affected subtrees. Setting a fixed node does nothing; a planar,
+/// spherical or free joint is refused (it has several values: setJointConfiguration).
 SIMOX_CORE_EXPORT void setJointValue(const RobotModel& model, RobotData& data, NodeIndex node, double value);
 
-/// Sets several joints, then updates the smallest set of subtrees that covers them.
-/// `nodes` and `values` have the same length (checked).
+/// Sets all values of one joint (joint.nq() of them, joint_configuration.hpp's layout; a
+/// quaternion is normalised, a non-finite value or a zero quaternion refused) and updates its
+/// subtree. For a revolute or prismatic joint the same as setJointValue.
+SIMOX_CORE_EXPORT void setJointConfiguration(const RobotModel& model, RobotData& data, NodeIndex node,
+                                             const Eigen::Ref<const Eigen::VectorXd>& values);
+
+/// Sets several joints, then updates the smallest set of subtrees that covers them. `values`
+/// holds one value per node, except joint.nq() for a planar, spherical or free joint (checked;
+/// a refused call changes nothing).
 SIMOX_CORE_EXPORT void setJointValues(const RobotModel& model, RobotData& data,
                                       const std::vector<NodeIndex>& nodes, const Eigen::VectorXd& values);
 
-/// The joint value of a node (0 for fixed nodes).
+/// The joint value of a node (0 for fixed nodes; a multi-DoF joint's first value).
 inline double jointValue(const RobotModel& model, const RobotData& data, NodeIndex node)
 {
     const JointIndex j = model.node(node).jointIndex;

@@ -34,7 +34,10 @@ struct Node
     NodeIndex subtreeEnd = kNoIndex;
     Pose localTransform = Pose::Identity();
     Joint joint;
-    JointIndex jointIndex = kNoIndex; ///< index into RobotData::q, kNoIndex when fixed
+    /// Index of the joint's first value in RobotData::q (it has joint.nq() of them), kNoIndex when fixed.
+    JointIndex jointIndex = kNoIndex;
+    /// Index of the joint's first degree of freedom (joint.nv() of them, Pinocchio's idx_v).
+    JointIndex velocityIndex = kNoIndex;
     GeometrySpec visualization;
     GeometrySpec collision;
     CoordinateAxisSpec coordinateAxis;

@@ -42,10 +42,18 @@ public:
     /// by formats that name joints apart from links: URDF, MJCF); kNoIndex when there is none.
     NodeIndex findNode(std::string_view name) const;
 
-    /// Number of joint values (movable nodes).
-    int nq() const { return static_cast<int>(jointNodes_.size()); }
-    /// The node of each joint value, in q order.
+    /// Number of joint values (RobotData::q): one per revolute or prismatic joint, more for
+    /// planar, spherical and free ones (joint_configuration.hpp). Equals numberOfJoints() when
+    /// every joint has one value.
+    int nq() const { return nq_; }
+    /// Degrees of freedom (Pinocchio's nv): Jacobian columns and velocities of all joints.
+    int nv() const { return nv_; }
+    /// Number of movable nodes.
+    int numberOfJoints() const { return static_cast<int>(jointNodes_.size()); }
+    /// The movable nodes, in q order: node jointNodes()[j]'s values start at its jointIndex.
     const std::vector<NodeIndex>& jointNodes() const { return jointNodes_; }
+    /// True when some joint has more than one value (planar, spherical, free).
+    bool hasMultiDofJoints() const { return nq_ != static_cast<int>(jointNodes_.size()) || nv_ != nq_; }
 
     const std::vector<NodeSetSpec>& nodeSets() const { return nodeSets_; }
     const NodeSetSpec* findNodeSet(std::string_view name) const;
@@ -70,6 +78,8 @@ private:
     std::string filename_;
     std::vector<Node> nodes_;
     std::vector<NodeIndex> jointNodes_;
+    int nq_ = 0;
+    int nv_ = 0;
     std::unordered_map<std::string, NodeIndex> nodeByName_;
     std::vector<NodeSetSpec> nodeSets_;
     std::vector<EndEffectorSpec> endEffectors_;
