@@ -108,6 +108,39 @@ TEST(SimoxConvert, ToUrdfWithPackagesAndFromMjcf)
     EXPECT_DOUBLE_EQ(fkNodes(fk.out).at("ff_proximal").first, 0.4);
 }
 
+TEST(SimoxConvert, CopyMeshesPutsThemBesideTheOutput)
+{
+    SIMOX_REQUIRE_SHARED(kPanda);
+    simox::test::TempDir dir;
+    for (const std::string name : {"panda.xml", "panda.urdf"})
+    {
+        SCOPED_TRACE(name);
+        const fs::path out = dir.path / name;
+        const ToolRun run = runSimox("convert " + sharedPath(kPanda).string() + " " + out.string() + " --copy-meshes", dir.path);
+        ASSERT_EQ(run.status, 0) << run.err;
+        const fs::path meshes = dir.path / "panda_meshes";
+        ASSERT_TRUE(fs::is_directory(meshes));
+        std::size_t copied = 0;
+        for (const auto& entry : fs::directory_iterator(meshes))
+        {
+            ++copied;
+            EXPECT_EQ(entry.path().extension() == ".tmp", false) << entry.path(); // no half copies left
+        }
+        EXPECT_GT(copied, 10u); // the Panda's visual DAE and collision STL files
+        // The output names the copies, not the shared files, and reads back with every mesh.
+        std::ifstream in(out);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_NE(text.find("panda_meshes/"), std::string::npos);
+        EXPECT_EQ(text.find("shared/data"), std::string::npos);
+        const ToolRun a = runSimox("info " + sharedPath(kPanda).string() + " --json", dir.path);
+        const ToolRun b = runSimox("info " + out.string() + " --json", dir.path);
+        ASSERT_EQ(b.status, 0) << b.err;
+        EXPECT_EQ(b.err.find("not found"), std::string::npos) << b.err; // every copy is where OUT says
+        EXPECT_EQ(nlohmann::json::parse(a.out).at("nodes"), nlohmann::json::parse(b.out).at("nodes"));
+        fs::remove_all(meshes);
+    }
+}
+
 TEST(SimoxConvert, BadInputExitsTwoAndWritesNothing)
 {
     simox::test::TempDir dir;

@@ -13,12 +13,14 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 
 namespace
 {
 namespace fs = std::filesystem;
 using namespace simox;
+using simox::test::sharedPath;
 
 // base --floating--> body --planar (normal z)--> cart --revolute--> arm
 const char* kFloatingUrdf = R"(<?xml version="1.0"?>
@@ -206,6 +208,24 @@ TEST(MultiDofFormats, SrdfVirtualAndPassiveJoints)
     const std::string error = simox::test::loadError(dir.path / "r.urdf");
     EXPECT_EQ(error.rfind((dir.path / "r.srdf").string() + ":2:", 0), 0u) << error;
     EXPECT_NE(error.find("expected fixed, floating or planar"), std::string::npos) << error;
+}
+
+TEST(MultiDofFormats, SrdfGroupStatesAreTheNodeSetsConfigurations)
+{
+    SIMOX_REQUIRE_SHARED("data/urdf/panda/robots/panda_description/urdf/panda.urdf");
+    io::LoadOptions o;
+    o.robotDescription = io::RobotDescription::Structure;
+    const auto m = io::loadRobotModel(sharedPath("data/urdf/panda/robots/panda_description/urdf/panda.urdf"), o);
+    const model::NodeSetSpec* set = m->findNodeSet("arm_and_hand");
+    ASSERT_NE(set, nullptr);
+    // panda.srdf: <group_state name="default" group="arm_and_hand">, the finger at 0.001 m, joint 2 at -0.785398.
+    ASSERT_EQ(set->configurations.size(), 1u);
+    const model::ConfigurationSpec& c = set->configurations[0];
+    EXPECT_EQ(c.name, "default");
+    std::map<std::string, double> values(c.values.begin(), c.values.end());
+    EXPECT_DOUBLE_EQ(values.at("panda_leftfinger"), 1.0); // mm, the node of panda_finger_joint1
+    EXPECT_DOUBLE_EQ(values.at("panda_link2"), -0.785398);
+    EXPECT_TRUE(m->findNodeSet("arm")->configurations.empty());
 }
 
 TEST(MultiDofFormats, BadSimoxMultiDofJointsSayFileAndLine)

@@ -157,7 +157,7 @@ std::shared_ptr<const model::RobotModel> prismaticChain()
     add("R2", model::JointType::Revolute, Eigen::Vector3d::UnitY(),
         math::rotation(math::rpyToRotation(0.3, -0.2, 0.5)) * math::translation(Eigen::Vector3d(0, 80, 20)), "TCP");
     add("TCP", model::JointType::Fixed, Eigen::Vector3d::UnitZ(), math::translation(Eigen::Vector3d(10, 20, 30)), "");
-    builder.addNodeSet({"Chain", {"R1", "P1", "R2"}, "Base", "TCP", "", 0});
+    builder.addNodeSet({"Chain", {"R1", "P1", "R2"}, "Base", "TCP", "", 0, {}});
     return builder.build();
 }
 

@@ -45,7 +45,7 @@ std::shared_ptr<const model::RobotModel> multiDofChain()
     add("Arm", model::JointType::Revolute, Eigen::Vector3d::UnitZ(), math::translation(Eigen::Vector3d(0, 200, 0)), "Wrist");
     add("Wrist", model::JointType::Spherical, Eigen::Vector3d::UnitZ(), math::translation(Eigen::Vector3d(300, 0, 0)), "TCP");
     add("TCP", model::JointType::Fixed, Eigen::Vector3d::UnitZ(), math::translation(Eigen::Vector3d(0, 0, 80)), "");
-    builder.addNodeSet({"All", {"Float", "Slide", "Arm", "Wrist"}, "World", "TCP", "", 0});
+    builder.addNodeSet({"All", {"Float", "Slide", "Arm", "Wrist"}, "World", "TCP", "", 0, {}});
     return builder.build();
 }
 

@@ -64,10 +64,14 @@ json robotJson(const VirtualRobot::Robot& robot)
         json nodes = json::array();
         for (model::NodeIndex n : s.nodes)
             nodes.push_back(m.node(n).name);
+        json configurations = json::array();
+        for (const model::ConfigurationSpec& c : s.configurations)
+            configurations.push_back(c.name);
         sets.push_back({{"name", s.name},
                         {"nodes", nodes},
                         {"kinematic_root", m.node(s.kinematicRoot).name},
-                        {"tcp", s.tcp == model::kNoIndex ? json() : json(m.node(s.tcp).name)}});
+                        {"tcp", s.tcp == model::kNoIndex ? json() : json(m.node(s.tcp).name)},
+                        {"configurations", configurations}});
     }
     j["node_set_list"] = sets;
     j["end_effectors"] = json::array();

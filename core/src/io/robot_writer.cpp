@@ -83,7 +83,7 @@ std::string matrix4x4Xml(const simox::Pose& pose, const std::string& indent)
 }
 
 std::string geometryXml(const simox::model::GeometrySpec& spec, const std::string& tag, const std::string& indent,
-                        bool useAsCollisionModel)
+                        bool useAsCollisionModel, const std::function<std::string(const std::string&)>& meshFile)
 {
     if (!spec.present)
         return "";
@@ -106,7 +106,7 @@ std::string geometryXml(const simox::model::GeometrySpec& spec, const std::strin
         }
         if (f.scale != Eigen::Vector3d::Ones())
             out << quoted("scale", num(f.scale.x()) + " " + num(f.scale.y()) + " " + num(f.scale.z()));
-        out << ">" << xmlEscape(f.path) << "</File>\n";
+        out << ">" << xmlEscape(meshFile ? meshFile(f.path) : f.path) << "</File>\n";
     }
     if (!spec.primitives.empty())
     {
@@ -203,37 +203,29 @@ void writeJoint(std::ostringstream& out, const simox::model::Node& node, double 
     const simox::model::Joint& j = node.joint;
     if (j.type == JointType::Fixed)
         return;
+    const bool multiDof = simox::model::isMultiDof(j.type);
     out << indent << "<Joint" << quoted("type", simox::model::toString(j.type));
     if (!j.name.empty())
         out << quoted("name", j.name);
-    if (simox::model::isMultiDof(j.type))
-    {
-        // This project's addition to Simox XML (docs/file-formats.md): no limits, no offset, and
-        // the rest configuration (identity) as the initial one.
-        out << ">\n";
-        if (j.type == JointType::Planar)
-            out << indent << "    <Axis" << vectorAttributes(j.axis) << "/>\n";
-        if (j.maxVelocity >= 0)
-            out << indent << "    <MaxVelocity" << quotedNum("value", j.maxVelocity) << "/>\n";
-        if (j.maxAcceleration >= 0)
-            out << indent << "    <MaxAcceleration" << quotedNum("value", j.maxAcceleration) << "/>\n";
-        if (j.maxTorque >= 0)
-            out << indent << "    <MaxTorque" << quotedNum("value", j.maxTorque) << "/>\n";
-        out << indent << "</Joint>\n";
-        return;
-    }
-    if (j.offset != 0.0)
+    // Multi-DoF joints are this project's addition to Simox XML (docs/file-formats.md): no
+    // limits, no offset, and the rest configuration (identity) as the initial one.
+    if (!multiDof && j.offset != 0.0)
         out << quotedNum("offset", j.offset);
-    out << quotedNum("initialValue", q) << ">\n";
-    if (j.type == JointType::Revolute)
+    if (!multiDof)
+        out << quotedNum("initialValue", q);
+    out << ">\n";
+    if (j.type == JointType::Revolute || j.type == JointType::Planar) // planar: the plane's normal
         out << indent << "    <Axis" << vectorAttributes(j.axis) << "/>\n";
-    else
+    else if (j.type == JointType::Prismatic)
         out << indent << "    <TranslationDirection" << vectorAttributes(j.axis) << "/>\n";
-    out << indent << "    <Limits" << quotedNum("lo", j.limits.lo) << quotedNum("hi", j.limits.hi)
-        << quoted("units", j.type == JointType::Revolute ? "radian" : "mm");
-    if (j.limits.limitless)
-        out << quoted("limitless", "true");
-    out << "/>\n";
+    if (!multiDof)
+    {
+        out << indent << "    <Limits" << quotedNum("lo", j.limits.lo) << quotedNum("hi", j.limits.hi)
+            << quoted("units", j.type == JointType::Revolute ? "radian" : "mm");
+        if (j.limits.limitless)
+            out << quoted("limitless", "true");
+        out << "/>\n";
+    }
     // Stored in m/s (rad/s), m/s^2 and N m: the tags' default units.
     if (j.maxVelocity >= 0)
         out << indent << "    <MaxVelocity" << quotedNum("value", j.maxVelocity) << "/>\n";
@@ -274,7 +266,7 @@ std::string writeRobot(const simox::model::RobotModel& model, const simox::model
                                   n.collision.primitives.size() == n.visualization.primitives.size();
         if (n.visualization.present || n.coordinateAxis.enabled)
         {
-            std::string visual = geometryXml(n.visualization, "Visualization", in2, sameAsVisual);
+            std::string visual = geometryXml(n.visualization, "Visualization", in2, sameAsVisual, options.meshFile);
             if (visual.empty())
                 visual = in2 + "<Visualization>\n" + in2 + "</Visualization>\n";
             if (n.coordinateAxis.enabled)
@@ -286,7 +278,7 @@ std::string writeRobot(const simox::model::RobotModel& model, const simox::model
             out << visual;
         }
         if (!sameAsVisual)
-            out << geometryXml(n.collision, "CollisionModel", in2, false);
+            out << geometryXml(n.collision, "CollisionModel", in2, false, options.meshFile);
         out << physicsXml(n.physics, in2);
         if (options.sensors)
             for (const simox::model::SensorSpec& s : model.sensors())

@@ -1,6 +1,7 @@
-// SRDF (MoveIt's semantic robot description) applied to a URDF robot: groups -> node sets, end
-// effectors, group states of an end effector's group -> its preshapes, disabled collision pairs
-// -> the nodes' ignore lists (so collision checks and planning skip them).
+// SRDF (MoveIt's semantic robot description) applied to a URDF robot: groups -> node sets, group
+// states -> the node set's configurations (and an end effector group's preshapes), end effectors,
+// virtual joints -> the root's joint, disabled collision pairs -> the nodes' ignore lists (so
+// collision checks and planning skip them).
 
 #include "model_readers.hpp"
 #include "xml_reading.hpp"
@@ -196,6 +197,8 @@ private:
             warn(options_.warnings, e, "SRDF group '" + set.name + "' has no node of the URDF: no node set");
             return;
         }
+        if (auto states = states_.find(set.name); states != states_.end())
+            set.configurations = states->second;
         builder_.addNodeSet(std::move(set));
     }
 
@@ -245,11 +248,19 @@ private:
             const std::string node = jointNode(*cp, requireAttribute(*cp, "name").value);
             if (node.empty())
                 continue;
+            if (simox::model::isMultiDof(nodeByName_.at(node)->node.joint.type))
+            {
+                warn(options_.warnings, *cp, "SRDF group state '" + config.name + "': joint '" +
+                                                 requireAttribute(*cp, "name").value +
+                                                 "' has several values; a configuration holds one per joint: left out");
+                continue;
+            }
             const std::vector<double> v = parseNumbers(*cp, requireAttribute(*cp, "value"), 1);
             const bool prismatic = nodeByName_.at(node)->node.joint.type == simox::model::JointType::Prismatic;
             config.values.emplace_back(node, v[0] * (prismatic ? 1000.0 : 1.0));
         }
-        // The model keeps named configurations only as end-effector preshapes (addEndEffector).
+        // Kept with the group's node set (addGroup) and, for an end effector's group, as its
+        // preshapes (addEndEffector).
         states_[group].push_back(std::move(config));
     }
 

@@ -38,7 +38,7 @@ std::string origin(const simox::Pose& p, const std::string& indent)
 
 std::string meshName(const std::string& path, const UrdfWriteOptions& options)
 {
-    const fs::path p = fs::path(path).lexically_normal();
+    const fs::path p = fs::path(options.meshFile ? options.meshFile(path) : path).lexically_normal();
     for (const auto& [name, dir] : options.packages)
     {
         const fs::path rel = p.lexically_relative(fs::absolute(dir).lexically_normal());

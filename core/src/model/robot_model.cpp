@@ -237,6 +237,13 @@ std::shared_ptr<const RobotModel> RobotModelBuilder::build(
             spec.tcp = resolve(s.tcp, s.sourceFile, s.sourceLine, "RobotNodeSet <" + s.name + "> (attribute tcp)");
         else if (!spec.nodes.empty())
             spec.tcp = spec.nodes.back();
+        for (const ConfigurationSpec& c : s.configurations)
+            for (const auto& [node, value] : c.values)
+            {
+                (void)value;
+                resolve(node, s.sourceFile, s.sourceLine, "Configuration <" + c.name + "> of RobotNodeSet <" + s.name + ">");
+            }
+        spec.configurations = s.configurations;
         model->nodeSets_.push_back(std::move(spec));
     }
 

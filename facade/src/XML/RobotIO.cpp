@@ -63,7 +63,11 @@ RobotPtr RobotIO::createRobotFromString(const std::string& xml, const std::strin
 
 std::string RobotIO::toXML(const Robot& robot, bool storeEEF, bool storeRNS, bool storeSensors)
 {
-    return simox::io::writeRobot(robot.model(), robot.data(), {storeEEF, storeRNS, storeSensors});
+    simox::io::RobotWriteOptions options;
+    options.endEffectors = storeEEF;
+    options.nodeSets = storeRNS;
+    options.sensors = storeSensors;
+    return simox::io::writeRobot(robot.model(), robot.data(), options);
 }
 
 bool RobotIO::saveXML(RobotPtr robot, const std::string& filename, const std::string& basePath,

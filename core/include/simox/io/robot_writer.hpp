@@ -5,6 +5,7 @@
 #include <simox/model/robot_data.hpp>
 #include <simox/model/robot_model.hpp>
 
+#include <functional>
 #include <string>
 
 namespace simox::io
@@ -15,6 +16,9 @@ struct RobotWriteOptions
     bool endEffectors = true;
     bool nodeSets = true;
     bool sensors = true;
+    /// When set, the path written for each mesh file (given the path it was loaded from);
+    /// `simox convert --copy-meshes` points it at the copies. Unset: the loaded path.
+    std::function<std::string(const std::string&)> meshFile;
 };
 
 /// The model as a Simox XML document; the data's joint values become the nodes' initial values

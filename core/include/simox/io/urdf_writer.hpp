@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct UrdfWriteOptions
     std::vector<std::pair<std::string, std::filesystem::path>> packages;
     /// Other mesh files are written relative to this folder (the URDF's) when set, else absolute.
     std::filesystem::path relativeTo;
+    /// When set, where each mesh file is (given the path it was loaded from), before the rules
+    /// above: `simox convert --copy-meshes` points it at the copies.
+    std::function<std::string(const std::string&)> meshFile;
 };
 
 /// The model as a URDF document: a <link> per node (named like it, its frame the node frame), a

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <simox/model/configuration_spec.hpp>
 #include <simox/model/types.hpp>
 
 #include <cstdint>
@@ -31,14 +32,6 @@ struct ActorSpec
 {
     std::string name;
     std::vector<ActorNodeSpec> nodes;
-};
-
-/// A named joint configuration (scene <Configuration>, EEF <Preshape>): node name -> value.
-struct ConfigurationSpec
-{
-    std::string name;
-    std::string tcp; ///< optional TCP node name
-    std::vector<std::pair<std::string, double>> values;
 };
 
 /// An end effector definition (<Endeffector>).

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <simox/model/configuration_spec.hpp>
 #include <simox/model/types.hpp>
 
 #include <string>
@@ -15,6 +16,8 @@ struct NodeSetSpec
     std::vector<NodeIndex> nodes; ///< in the order of the file
     NodeIndex kinematicRoot = kNoIndex;
     NodeIndex tcp = kNoIndex;
+    /// Named configurations of the set's joints (SRDF <group_state>s of its group).
+    std::vector<ConfigurationSpec> configurations;
 };
 
 } // namespace simox::model

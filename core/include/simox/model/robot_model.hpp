@@ -113,6 +113,7 @@ public:
         std::string tcp;           ///< "" -> last node
         std::string sourceFile;
         int sourceLine = 0;
+        std::vector<ConfigurationSpec> configurations; ///< node names checked by build()
     };
     struct EndEffectorEntry
     {
