@@ -149,3 +149,22 @@ TEST(MjcfReader, BadFilesSayFileAndLine)
         EXPECT_EQ(error.rfind(file.string() + ":" + std::to_string(line) + ":", 0), 0u) << error;
     }
 }
+
+// A folder where a file is expected is named as such, not "no such file" (the one wording of
+// simox::whyNotARegularFile): an MJCF include and an SRDF given as folders.
+TEST(MjcfReader, AFolderIsNotAFile)
+{
+    simox::test::TempDir dir;
+    fs::create_directory(dir.path / "parts");
+    simox::test::writeText(dir.path / "m.xml", "<mujoco>\n<include file=\"parts\"/>\n</mujoco>\n");
+    const std::string error = simox::test::loadError(dir.path / "m.xml");
+    EXPECT_EQ(error.rfind((dir.path / "m.xml").string() + ":2:", 0), 0u) << error;
+    EXPECT_NE(error.find("is a folder"), std::string::npos) << error;
+
+    simox::test::writeText(dir.path / "r.urdf", "<robot name=\"r\"><link name=\"a\"/></robot>\n");
+    fs::create_directory(dir.path / "r.srdf.d");
+    io::LoadOptions o;
+    o.srdf = dir.path / "r.srdf.d";
+    const std::string srdf = simox::test::loadError(dir.path / "r.urdf", o);
+    EXPECT_NE(srdf.find("is a folder"), std::string::npos) << srdf;
+}

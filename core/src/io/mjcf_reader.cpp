@@ -8,6 +8,7 @@
 #include "model_readers.hpp"
 #include "xml_reading.hpp"
 
+#include <simox/core/input_file.hpp>
 #include <simox/core/exception.hpp>
 #include <simox/math/pose.hpp>
 #include <simox/model/robot_model.hpp>
@@ -186,9 +187,8 @@ private:
             }
             const Attribute& f = requireAttribute(*cp, "file");
             const fs::path path = (dir / f.value).lexically_normal();
-            std::error_code ec;
-            if (!fs::is_regular_file(path, ec))
-                fail(*cp, f, "<include file='" + f.value + "'>: no such file (" + path.string() + ")");
+            if (const std::string why = simox::whyNotARegularFile(path); !why.empty())
+                fail(*cp, f, "<include file='" + f.value + "'>: " + why + " (" + path.string() + ")");
             const std::string canonical = fs::weakly_canonical(path).string();
             if (std::find(includeStack_.begin(), includeStack_.end(), canonical) != includeStack_.end())
                 fail(*cp, f, "<include file='" + f.value + "'> includes itself");

@@ -2,6 +2,7 @@
 
 #include "object_element_reader.hpp"
 
+#include <simox/core/input_file.hpp>
 #include <simox/core/exception.hpp>
 #include <simox/geometry/mass_properties.hpp>
 
@@ -221,10 +222,13 @@ ObjectSpec ObjectReader::readIncluded(const Element& fileElement, ObjectKind kin
 {
     const std::string path = resolveFileElement(fileElement, context, options_.warnings);
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec))
+    if (const std::string why = simox::whyNotARegularFile(path); !why.empty())
         fail(fileElement, "cannot open included " + std::string(rootTagOf(kind)) + " file '" +
-                              fileElement.text() + "' (not found as given, below '" +
-                              context.basePath + "' or below a data path)");
+                              fileElement.text() + "' (" +
+                              (why == "no such file" ? "not found as given, below '" + context.basePath +
+                                                           "' or below a data path"
+                                                     : path + " " + why) +
+                              ")");
     const std::string canonical = fs::weakly_canonical(path, ec).string();
     if (std::find(includeStack_.begin(), includeStack_.end(), canonical) != includeStack_.end())
         fail(fileElement, "recursive include of object file '" + path + "'");

@@ -4,6 +4,7 @@
 #include "model_readers.hpp"
 #include "xml_reading.hpp"
 
+#include <simox/core/input_file.hpp>
 #include <simox/core/exception.hpp>
 #include <simox/geometry/bounding_box.hpp>
 #include <simox/geometry/mass_properties.hpp>
@@ -490,8 +491,9 @@ void RobotReader::readChildFromRobot(const Element& e, RobotModelBuilder::NodeEn
                                      ? c.text()
                                      : (fs::path(context.basePath) / c.text()).lexically_normal().string();
         std::error_code ec;
-        if (!fs::is_regular_file(path, ec))
-            fail(c, "File <" + path + "> does not exist (<ChildFromRobot> of RobotNode <" + parent.node.name + ">)");
+        if (const std::string why = simox::whyNotARegularFile(path); !why.empty())
+            fail(c, "File <" + path + "> " + (why == "no such file" ? std::string("does not exist") : why) +
+                        " (<ChildFromRobot> of RobotNode <" + parent.node.name + ">)");
         const std::string canonical = fs::weakly_canonical(path, ec).string();
         if (std::find(includeStack_.begin(), includeStack_.end(), canonical) != includeStack_.end())
             fail(c, "<ChildFromRobot>: recursive import of '" + path + "'");

@@ -2,6 +2,7 @@
 
 #include "object_element_reader.hpp"
 
+#include <simox/core/input_file.hpp>
 #include <simox/core/exception.hpp>
 #include <simox/io/robot_reader.hpp>
 
@@ -164,10 +165,11 @@ class SceneReader
     {
         const std::string path = resolveFileElement(file, context_, options_.warnings);
         std::error_code ec;
-        if (!fs::is_regular_file(path, ec))
-            fail(file, "Invalid robot file in " + where + ": '" + file.text() +
-                           "' not found (as given, below '" + context_.basePath +
-                           "' or below a data path)");
+        if (const std::string why = simox::whyNotARegularFile(path); !why.empty())
+            fail(file, "Invalid robot file in " + where + ": '" + file.text() + "' " +
+                           (why == "no such file" ? "not found (as given, below '" + context_.basePath +
+                                                        "' or below a data path)"
+                                                  : "(" + path + ") " + why));
         try
         {
             return io::loadRobotModel(path, options_);

@@ -6,6 +6,7 @@
 #include "model_readers.hpp"
 #include "xml_reading.hpp"
 
+#include <simox/core/input_file.hpp>
 #include <simox/core/exception.hpp>
 #include <simox/model/robot_model.hpp>
 
@@ -290,9 +291,8 @@ void applySrdf(const fs::path& file, RobotModelBuilder& builder,
                const std::vector<std::pair<std::string, std::string>>& jointNodes,
                const std::vector<std::pair<std::string, std::string>>& jointParents, const LoadOptions& options)
 {
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec))
-        throw simox::Exception(file.string(), 0, "cannot open SRDF file: no such file");
+    if (const std::string why = simox::whyNotARegularFile(file); !why.empty())
+        throw simox::Exception(file.string(), 0, "cannot open SRDF file: " + why);
     const simox::xml::Document document = simox::xml::Document::parseFile(file.string());
     SrdfReader(builder, jointNodes, jointParents, options).read(document);
 }
