@@ -49,6 +49,32 @@ struct DemoArm
     }
 };
 
+/// The Jacobian of `tcp` by central differences of the group's values (h = 1e-6): position
+/// differences and the rotation vector of the orientation difference, the analytic Jacobians' reference.
+inline Eigen::MatrixXd finiteDifferenceJacobian(const model::RobotModel& m, model::RobotData data,
+                                                const kinematics::JointGroup& group, model::NodeIndex tcp)
+{
+    constexpr double h = 1e-6;
+    data.enforceJointLimits = false;
+    Eigen::VectorXd q;
+    group.getValues(data, q);
+    Eigen::MatrixXd J(6, group.size());
+    for (Eigen::Index i = 0; i < group.size(); ++i)
+    {
+        Eigen::VectorXd plus = q, minus = q;
+        plus[i] += h;
+        minus[i] -= h;
+        group.setValues(m, data, plus);
+        const Pose pPlus = data.globalPose(tcp);
+        group.setValues(m, data, minus);
+        const Pose pMinus = data.globalPose(tcp);
+        J.col(i).head<3>() = (pPlus.translation() - pMinus.translation()) / (2 * h);
+        const Eigen::AngleAxisd w(Eigen::Matrix3d(pPlus.linear() * pMinus.linear().transpose()));
+        J.col(i).tail<3>() = w.axis() * w.angle() / (2 * h);
+    }
+    return J;
+}
+
 /// Uniform values within the limits of the group's joints.
 inline Eigen::VectorXd randomConfiguration(const kinematics::JointGroup& group, std::mt19937_64& random)
 {

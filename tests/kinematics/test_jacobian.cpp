@@ -13,30 +13,6 @@ namespace kin = kinematics;
 
 // Central differences of the TCP pose: position (mm per unit) and the rotation vector of
 // R(q+h) R(q-h)^T over 2h.
-Eigen::MatrixXd finiteDifferenceJacobian(const model::RobotModel& m, model::RobotData data,
-                                         const kin::JointGroup& group, model::NodeIndex tcp)
-{
-    constexpr double h = 1e-6;
-    data.enforceJointLimits = false;
-    Eigen::VectorXd q;
-    group.getValues(data, q);
-    Eigen::MatrixXd J(6, group.size());
-    for (Eigen::Index i = 0; i < group.size(); ++i)
-    {
-        Eigen::VectorXd plus = q, minus = q;
-        plus[i] += h;
-        minus[i] -= h;
-        group.setValues(m, data, plus);
-        const Pose pPlus = data.globalPose(tcp);
-        group.setValues(m, data, minus);
-        const Pose pMinus = data.globalPose(tcp);
-        J.col(i).head<3>() = (pPlus.translation() - pMinus.translation()) / (2 * h);
-        const Eigen::AngleAxisd w(Eigen::Matrix3d(pPlus.linear() * pMinus.linear().transpose()));
-        J.col(i).tail<3>() = w.axis() * w.angle() / (2 * h);
-    }
-    return J;
-}
-
 void expectJacobianMatchesFiniteDifferences(const std::string& file, const std::string& setName)
 {
     const auto m = loadStructure(file);

@@ -1,6 +1,8 @@
 // Planar, spherical and free joints (issue 16): their configuration layout (nq) and degrees of
 // freedom (nv), FK against hand-computed poses, the Jacobian of their chart against central
 // differences, IK through them, and refused values.
+#include "kinematics_test_support.hpp"
+
 #include <simox/core/exception.hpp>
 #include <simox/ik/jacobian_ik_solver.hpp>
 #include <simox/ik/make_ik_problem.hpp>
@@ -148,7 +150,7 @@ TEST(MultiDofJoints, JacobianMatchesCentralDifferences)
     model::RobotData data(*m);
     std::mt19937_64 random(11);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    Eigen::MatrixXd J(6, group.size()), numeric(6, group.size());
+    Eigen::MatrixXd J(6, group.size());
     for (int trial = 0; trial < 50; ++trial)
     {
         Eigen::VectorXd values(group.size());
@@ -156,19 +158,7 @@ TEST(MultiDofJoints, JacobianMatchesCentralDifferences)
             values[i] = (i < 3 ? 200.0 : 1.5) * u(random); // rotation vectors up to ~2.6 rad
         group.setValues(*m, data, values);
         kin::computeJacobian(*m, data, group, set->tcp, J);
-        const double h = 1e-6;
-        for (Eigen::Index c = 0; c < group.size(); ++c)
-        {
-            model::RobotData plus = data, minus = data;
-            Eigen::VectorXd vp = values, vm = values;
-            vp[c] += h, vm[c] -= h;
-            group.setValues(*m, plus, vp);
-            group.setValues(*m, minus, vm);
-            const Pose& a = plus.globalPose(set->tcp);
-            const Pose& b = minus.globalPose(set->tcp);
-            numeric.col(c).head<3>() = (a.translation() - b.translation()) / (2 * h);
-            numeric.col(c).tail<3>() = math::rotationVector(a.linear() * b.linear().transpose()) / (2 * h);
-        }
+        const Eigen::MatrixXd numeric = simox::test::finiteDifferenceJacobian(*m, data, group, set->tcp);
         EXPECT_LT((J - numeric).cwiseAbs().maxCoeff(), 1e-5) << "trial " << trial << "\n" << J << "\n\n" << numeric;
     }
     // Columns of a joint that does not move the frame are zero: the Float node's own pose.
