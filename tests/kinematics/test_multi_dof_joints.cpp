@@ -126,8 +126,7 @@ TEST(MultiDofJoints, PlanarBasisIsRightHanded)
 TEST(MultiDofJoints, ChartRoundTrip)
 {
     std::mt19937_64 random(3);
-    model::Joint free;
-    free.type = model::JointType::Free;
+    const model::JointType free = model::JointType::Free;
     for (int trial = 0; trial < 200; ++trial)
     {
         const Eigen::Quaterniond r = randomRotation(random);

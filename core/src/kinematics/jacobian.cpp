@@ -228,11 +228,7 @@ void JointGroup::getValues(const model::RobotData& data, Eigen::VectorXd& out) c
         else if (!model::isMultiDof(type[i]))
             out[k] = data.q[qIndex[i]];
         else
-        {
-            model::Joint joint;
-            joint.type = type[i];
-            model::configurationToChart(joint, data.q.data() + qIndex[i], out.data() + k);
-        }
+            model::configurationToChart(type[i], data.q.data() + qIndex[i], out.data() + k);
     }
 }
 
@@ -255,7 +251,7 @@ void JointGroup::setValues(const model::RobotModel& model, model::RobotData& dat
         const model::Joint& joint = model.node(nodes[i]).joint;
         const double* v = values.data() + column[i];
         if (model::isMultiDof(joint.type))
-            model::chartToConfiguration(joint, v, data.q.data() + qIndex[i]);
+            model::chartToConfiguration(joint.type, v, data.q.data() + qIndex[i]);
         else
             data.q[qIndex[i]] = data.enforceJointLimits ? model::applyJointLimits(joint, *v) : *v;
     }
@@ -278,7 +274,7 @@ Eigen::VectorXd JointGroup::configurationValues(const model::RobotModel& model, 
         const model::Joint& joint = model.node(nodes[i]).joint;
         if (model::isMultiDof(joint.type))
         {
-            model::chartToConfiguration(joint, values.data() + column[i], out.data() + at);
+            model::chartToConfiguration(joint.type, values.data() + column[i], out.data() + at);
             at += joint.nq();
         }
         else
@@ -360,10 +356,8 @@ void multiDofColumns(const model::RobotModel& model, const model::RobotData& dat
     const Eigen::Vector3d lever = p - data.globalPose(n).translation();
     const double* q = data.q.data() + node.jointIndex;
     auto rotationColumns = [&](const double* quaternion, Eigen::Index first) {
-        model::Joint spherical;
-        spherical.type = model::JointType::Spherical;
         Eigen::Vector3d phi;
-        model::configurationToChart(spherical, quaternion, phi.data());
+        model::configurationToChart(model::JointType::Spherical, quaternion, phi.data());
         const Eigen::Matrix3d w = frame * model::so3LeftJacobian(phi);
         for (int k = 0; k < 3; ++k)
         {

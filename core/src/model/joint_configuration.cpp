@@ -144,9 +144,9 @@ void normalizeConfiguration(const Joint& joint, double* q)
                                                      " is not finite");
 }
 
-void configurationToChart(const Joint& joint, const double* q, double* chart)
+void configurationToChart(JointType type, const double* q, double* chart)
 {
-    switch (joint.type)
+    switch (type)
     {
     case JointType::Fixed:
         return;
@@ -167,9 +167,9 @@ void configurationToChart(const Joint& joint, const double* q, double* chart)
     }
 }
 
-void chartToConfiguration(const Joint& joint, const double* chart, double* q)
+void chartToConfiguration(JointType type, const double* chart, double* q)
 {
-    switch (joint.type)
+    switch (type)
     {
     case JointType::Fixed:
         return;

@@ -38,12 +38,13 @@ class SIMOX_CORE_EXPORT IkChain
     /// a finite range (a free joint's translation) keeps its seed value.
     template <class Random> Eigen::VectorXd randomConfiguration(Random& random) const
     {
-        Eigen::VectorXd q(dof());
+        Eigen::VectorXd q = seed(); // what an unbounded value keeps
         for (Eigen::Index i = 0; i < dof(); ++i)
         {
             const double span = problem_.upperLimits[i] - problem_.lowerLimits[i];
             const double u = static_cast<double>(random() >> 11) * 0x1.0p-53;
-            q[i] = std::isfinite(span) ? problem_.lowerLimits[i] + span * u : seed()[i];
+            if (std::isfinite(span))
+                q[i] = problem_.lowerLimits[i] + span * u;
         }
         return q;
     }

@@ -35,9 +35,9 @@ SIMOX_CORE_EXPORT Pose jointMotion(const Joint& joint, const double* q);
 SIMOX_CORE_EXPORT void normalizeConfiguration(const Joint& joint, double* q);
 
 /// joint.nv() chart values of a configuration; the rotation vector has an angle in [0, pi].
-SIMOX_CORE_EXPORT void configurationToChart(const Joint& joint, const double* q, double* chart);
+SIMOX_CORE_EXPORT void configurationToChart(JointType type, const double* q, double* chart);
 /// The configuration (joint.nq() values, unit quaternion) of chart values; any rotation vector.
-SIMOX_CORE_EXPORT void chartToConfiguration(const Joint& joint, const double* chart, double* q);
+SIMOX_CORE_EXPORT void chartToConfiguration(JointType type, const double* chart, double* q);
 
 /// The unit quaternion's rotation of a configuration slice (w, x, y, z).
 inline Eigen::Quaterniond quaternionOf(const double* wxyz)
